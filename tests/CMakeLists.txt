@@ -1,0 +1,30 @@
+# One doctest executable per module folder (tests/<module>/*.cpp), each a CTest
+# test, so a module's tests build and run on their own.
+find_package(doctest REQUIRED)
+add_library(tagalong_test_main STATIC doctest_main.cpp)
+target_link_libraries(tagalong_test_main PUBLIC doctest::doctest tagalong)
+target_include_directories(tagalong_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tagalong_test_main PUBLIC
+  TAGALONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TAGALONG_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+file(GLOB TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(mod ${TEST_MODULES})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${mod})
+    file(GLOB MOD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
+    if(MOD_SOURCES)
+      add_executable(test_${mod} ${MOD_SOURCES})
+      target_link_libraries(test_${mod} PRIVATE tagalong_test_main tagalong_experiments tagalong_train tagalong)
+      target_include_directories(test_${mod} SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+      target_link_libraries(test_${mod} PRIVATE ${HDF5_C_LIBRARIES})
+      if(ompl_FOUND)
+        target_include_directories(test_${mod} SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+        target_link_libraries(test_${mod} PRIVATE ${OMPL_LIBRARIES})
+      endif()
+      add_test(NAME ${mod} COMMAND test_${mod})
+      set_tests_properties(${mod} PROPERTIES TIMEOUT 1200
+        ENVIRONMENT "TAGALONG_BIN=${CMAKE_BINARY_DIR}/tagalong")
+    endif()
+  endif()
+endforeach()

@@ -1,0 +1,17 @@
+#include "core/occupancy_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tagalong {
+
+Eigen::Vector2i OccupancyGrid::cell_of(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d q = (p - origin_m) / resolution_m;
+  return {int(std::floor(q.x())), int(std::floor(q.y()))};
+}
+
+std::size_t OccupancyGrid::count(Cell c) const {
+  return std::size_t(std::count(cells.begin(), cells.end(), c));
+}
+
+}  // namespace tagalong
