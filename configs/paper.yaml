@@ -8,7 +8,22 @@ hog: {}
 boost: {}
 
 # --- laser: representative points and leg templates (section 3.2) ---
-laser: {}
+laser:
+  leg_gap_m: 0.5        # W of Eq. 1-2, 7; the paper gives no value (our choice, spans an open stance)
+  t_max_mm: 700         # T_max of Eq. 5 (paper, section 6.2)
+  leg_radius_m: 0.06    # leg cross-section used to draw the templates (our choice)
+  gap_min_depth_m: 0.1  # Eq. 1 fills a beam only if both sides are nearer by this (our reading, noise margin)
+  sample_bin_m: 0.01    # templates sampled per distance in 1 cm bins (A depends on U, Eq. 7)
+  # The seven stances of ref. [5] (Fig. 6) as we read them: legs as
+  # [lateral_m (+left), depth_m behind the nearest leg's front].
+  templates:
+    - {name: closed,        legs: [[0.06, 0.0], [-0.06, 0.0]]}
+    - {name: open,          legs: [[0.15, 0.0], [-0.15, 0.0]]}
+    - {name: left_forward,  legs: [[0.10, 0.0], [-0.10, 0.15]]}
+    - {name: right_forward, legs: [[0.10, 0.15], [-0.10, 0.0]]}
+    - {name: left_stride,   legs: [[0.12, 0.0], [-0.12, 0.30]]}
+    - {name: right_stride,  legs: [[0.12, 0.30], [-0.12, 0.0]]}
+    - {name: single,        legs: [[0.0, 0.0]]}
 
 # --- tracking: cues, fusion, particle filter (sections 3.1, 3.4, 3.5) ---
 tracking: {}
