@@ -11,10 +11,12 @@ target_compile_definitions(tagalong_test_main PUBLIC
 file(GLOB TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(mod ${TEST_MODULES})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${mod})
+  # A folder with its own CMakeLists.txt is a separate project, not a suite.
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${mod} AND NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/CMakeLists.txt)
     file(GLOB MOD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
     if(MOD_SOURCES)
       add_executable(test_${mod} ${MOD_SOURCES})
+      set_target_properties(test_${mod} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
       target_link_libraries(test_${mod} PRIVATE tagalong_test_main tagalong_experiments tagalong_train tagalong)
       target_include_directories(test_${mod} SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
       target_link_libraries(test_${mod} PRIVATE ${HDF5_C_LIBRARIES})
@@ -28,3 +30,8 @@ foreach(mod ${TEST_MODULES})
     endif()
   endif()
 endforeach()
+
+# find_package(tagalong) from an installed tree works for an outside project.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "^2.0 1")

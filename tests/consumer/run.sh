@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the built tree into a temporary prefix, then configures, builds and
+# runs a consumer project that uses find_package(tagalong).
+set -euo pipefail
+build_dir=$1; src_dir=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build_dir" --prefix "$tmp/prefix" >/dev/null
+cmake -S "$src_dir" -B "$tmp/build" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" >/dev/null
+cmake --build "$tmp/build" >/dev/null
+LD_LIBRARY_PATH="$tmp/prefix/lib:${LD_LIBRARY_PATH:-}" "$tmp/build/consumer"
