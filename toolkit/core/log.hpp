@@ -88,6 +88,7 @@ struct LogFrame {
   std::optional<Pose2> reference;  // reference pose at the scan
   std::optional<CameraFrame> image;  // the latest image at or before the scan
   std::optional<TruthFrame> truth;
+  std::optional<LegLabels> legs;  // the labels stamped at this scan, when labelled
 };
 
 class LogSource {
@@ -99,5 +100,21 @@ class LogSource {
   // Fills `out` with the next frame; false at the end.
   virtual bool next(LogFrame& out) = 0;
 };
+
+// Odometry pose at `stamp_s`, linearly interpolated between the samples
+// around it (angles through the shortest turn); the first or last sample when
+// outside; empty when there are no samples. Samples must be in stamp order.
+std::optional<Pose2> interpolate_odometry(const std::vector<OdometrySample>& odom, double stamp_s);
+
+// Index of the latest frame stamped at or before `stamp_s` (frames in stamp
+// order), or -1 when none is.
+long latest_at_or_before(const std::vector<double>& stamps_s, double stamp_s);
+
+// How many scans carry a stamp smaller than the scan before them.
+std::size_t count_non_monotonic(const std::vector<LaserScan>& scans);
+
+// Frame-by-frame view of a log held in memory (for the sources that have to
+// parse a whole text file anyway, and for simulated logs).
+std::unique_ptr<LogSource> make_log_source(Log log);
 
 }  // namespace tagalong
