@@ -17,7 +17,13 @@ hog:
   win_sigma: -1          # <= 0: (block_w + block_h) / 8, as cv::HOGDescriptor
   gamma_correction: false
   signed_gradient: false
-boost: {}
+# Real AdaBoost (Schapire & Singer) with domain-partitioning weak learners on
+# one HOG dimension each (Eq. 8). Not given by the paper: bins, eps, weights.
+boost:
+  weak: 500            # D, weak learners (the issue's figure)
+  bins: 32             # B bins per dimension, equal width over the training range
+  eps: -1              # <= 0: 1 / number of training samples
+  balanced_init: true  # initial weights: half the mass on each class
 
 # --- laser: representative points and leg templates (section 3.2) ---
 laser:

@@ -1,0 +1,154 @@
+#include "train/classifier_pipeline.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "train/baselines.hpp"
+
+namespace tagalong {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+void note(bool on, const std::string& s) {
+  if (on) std::cerr << "[train] " << s << "\n";
+}
+
+}  // namespace
+
+nlohmann::json TrainReport::to_json() const {
+  nlohmann::json methods_j = nlohmann::json::array();
+  for (const MethodResult& m : methods) {
+    nlohmann::json test = nlohmann::json::object();
+    for (const auto& [set, metrics] : m.test) test[set] = metrics.to_json();
+    methods_j.push_back({{"name", m.name}, {"train_seconds", m.train_seconds}, {"weak", m.weak}, {"test", test}});
+  }
+  return {{"methods", methods_j},
+          {"train_samples", train_samples},
+          {"train_positives", train_positives},
+          {"seconds", {{"load", load_seconds}, {"hog", hog_seconds}, {"quantise", quantise_seconds}, {"boost", boost_seconds}}},
+          {"train_error", model.metrics.count("train_error") ? model.metrics.at("train_error") : 0.0},
+          {"training_digest", model.training_digest}};
+}
+
+TrainReport run_training(const TrainRequest& req) {
+  TrainReport r;
+  DaimlerOptions dopt;
+  dopt.crop = req.hog.window;
+  dopt.mirror_positives = req.mirror_positives;
+  dopt.max_per_class = req.max_per_class;
+  dopt.threads = req.threads;
+  // Test sets are checked before the long work starts.
+  for (const auto& s : req.test_sets) (void)split_sets(s, "--test-sets");
+
+  auto t0 = Clock::now();
+  const LabelledCrops train = load_daimler(req.daimler_dir, req.sets, dopt);
+  r.load_seconds = since(t0);
+  r.train_samples = train.labels.size();
+  r.train_positives = train.positives();
+  note(req.progress, "loaded " + std::to_string(r.train_samples) + " crops (" + std::to_string(r.train_positives) +
+                         " pedestrians) in " + std::to_string(r.load_seconds) + " s");
+
+  t0 = Clock::now();
+  const FeatureMatrix f = hog_features(train.images, req.hog, req.threads);
+  r.hog_seconds = since(t0);
+  t0 = Clock::now();
+  const QuantisedFeatures q = quantise_features(f, req.boost.bins, req.threads);
+  r.quantise_seconds = since(t0);
+
+  t0 = Clock::now();
+  BoostOptions bo = req.boost;
+  bo.threads = req.threads;
+  BoostResult br;
+  {
+    Progress prog("real adaboost", std::size_t(bo.weak));
+    br = train_real_adaboost(q, train.labels, req.hog, bo, [&](int) { prog.tick(); });
+    prog.finish();
+  }
+  r.boost_seconds = since(t0);
+  r.model = std::move(br.model);
+  r.model.training_digest = file_list_digest(train.files);
+  r.model.metrics["train_seconds"] = r.hog_seconds + r.quantise_seconds + r.boost_seconds;
+  r.model.metrics["hog_seconds"] = r.hog_seconds;
+  r.model.metrics["boost_seconds"] = r.boost_seconds;
+  r.model.metrics["train_samples"] = double(r.train_samples);
+  note(req.progress, "boosted " + std::to_string(bo.weak) + " weak learners in " + std::to_string(r.boost_seconds) +
+                         " s (HOG " + std::to_string(r.hog_seconds) + " s), training error " +
+                         std::to_string(r.model.metrics["train_error"]));
+
+  MethodResult ours{"real_adaboost", r.hog_seconds + r.quantise_seconds + r.boost_seconds, bo.weak, {}, {}};
+  std::vector<std::unique_ptr<ScoreModel>> baselines;
+  std::vector<MethodResult> base_results;
+  if (req.compare) {
+    const int cvw = req.cv_boost_weak < 0 ? bo.weak : req.cv_boost_weak;
+    note(req.progress, "training cv::ml::Boost REAL with " + std::to_string(cvw) + " stumps on the same features");
+    t0 = Clock::now();
+    baselines.push_back(train_cv_boost_real(f, train.labels, cvw));
+    base_results.push_back({"cv_boost_real", r.hog_seconds + since(t0), cvw, {}, {}});
+    note(req.progress, "  done in " + std::to_string(base_results.back().train_seconds) + " s; training linear SVM");
+    t0 = Clock::now();
+    baselines.push_back(train_linear_svm(f, train.labels));
+    base_results.push_back({"linear_svm", r.hog_seconds + since(t0), 0, {}, {}});
+    note(req.progress, "  done in " + std::to_string(base_results.back().train_seconds) + " s");
+  }
+
+  for (const std::string& set : req.test_sets) {
+    DaimlerOptions topt = dopt;
+    topt.mirror_positives = false;
+    const LabelledCrops test = load_daimler(req.daimler_dir, {set}, topt);
+    const FeatureMatrix tf = hog_features(test.images, req.hog, req.threads);
+    std::vector<double> s(static_cast<std::size_t>(tf.rows));
+    for (int i = 0; i < tf.rows; ++i) s[std::size_t(i)] = r.model.score(tf.row(i));
+    ours.test[set] = binary_metrics(s, test.labels);
+    ours.roc[set] = roc_curve(s, test.labels);
+    for (std::size_t b = 0; b < baselines.size(); ++b) {
+      const std::vector<double> bs = baselines[b]->scores(tf);
+      base_results[b].test[set] = binary_metrics(bs, test.labels);
+      base_results[b].roc[set] = roc_curve(bs, test.labels);
+    }
+  }
+  r.methods.push_back(std::move(ours));
+  for (auto& b : base_results) r.methods.push_back(std::move(b));
+  return r;
+}
+
+ScoredSet score_sets(const BoostedModel& model, const std::string& daimler_dir, const std::vector<std::string>& sets,
+                     int threads) {
+  DaimlerOptions opt;
+  opt.crop = model.hog.window;
+  opt.threads = threads;
+  const LabelledCrops test = load_daimler(daimler_dir, sets, opt);
+  const FeatureMatrix f = hog_features(test.images, model.hog, threads);
+  ScoredSet out;
+  out.labels = test.labels;
+  out.scores.resize(std::size_t(f.rows));
+  for (int i = 0; i < f.rows; ++i) out.scores[std::size_t(i)] = model.score(f.row(i));
+  return out;
+}
+
+std::string format_compare_table(const TrainReport& r) {
+  std::ostringstream o;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-14s %5s %9s %6s %9s %8s %8s %8s %7s\n", "method", "weak", "train_s", "set",
+                "accuracy", "eer", "dr@1%", "dr@5%", "n");
+  o << line;
+  for (const MethodResult& m : r.methods) {
+    if (m.test.empty()) {
+      std::snprintf(line, sizeof line, "%-14s %5d %9.2f\n", m.name.c_str(), m.weak, m.train_seconds);
+      o << line;
+    }
+    for (const auto& [set, x] : m.test) {
+      std::snprintf(line, sizeof line, "%-14s %5d %9.2f %6s %9.4f %8.4f %8.4f %8.4f %7zu\n", m.name.c_str(), m.weak,
+                    m.train_seconds, set.c_str(), x.accuracy, x.eer, x.dr_at_fpr_001, x.dr_at_fpr_005, x.n);
+      o << line;
+    }
+  }
+  return o.str();
+}
+
+}  // namespace tagalong

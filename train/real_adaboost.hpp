@@ -1,0 +1,48 @@
+#pragma once
+// Real AdaBoost (Schapire & Singer 1999, confidence-rated predictions) with
+// domain-partitioning weak learners on quantised HOG features. Each round:
+//   for every dimension d (OpenMP across d): W+_j, W-_j = weight of positives
+//   and negatives whose code in d is j; Z_d = 2 sum_j sqrt(W+_j W-_j);
+//   pick the d with the smallest Z (ties: lowest d), h_j = 1/2 ln((W+_j + eps)
+//   / (W-_j + eps)); w_i *= exp(-y_i h(x_i)), renormalise.
+// Every sum runs in a fixed order inside one thread, so the model is the same
+// for any thread count.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/config.hpp"
+#include "train/features.hpp"
+#include "vision/boosted_classifier.hpp"
+
+namespace tagalong {
+
+struct BoostOptions {
+  int weak = 500;      // number of weak learners D (Eq. 8); the paper does not say, 500 is the issue's
+  int bins = 32;       // B bins per dimension (our choice)
+  double eps = -1;     // <= 0: 1 / number of samples (Schapire & Singer's suggested order)
+  bool balanced_init = true;  // initial weights give each class half the mass (our choice; S&S use uniform)
+  int threads = 1;
+
+  // Section `boost`: weak, bins, eps, balanced_init.
+  static BoostOptions from_yaml(const ConfigReader& section);
+};
+
+struct BoostRound {
+  int feature = -1;
+  double z = 0;            // Schapire-Singer Z of the chosen learner
+  double train_error = 0;  // of H after this round, threshold 0
+};
+
+struct BoostResult {
+  BoostedModel model;
+  std::vector<BoostRound> rounds;
+};
+
+// labels: +1 / -1 per sample (q.samples of them). `on_round(t)` is called
+// after each round (progress). InputError on empty or one-class data.
+BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<std::int8_t>& labels,
+                                const HogParams& hog, const BoostOptions& opt,
+                                const std::function<void(int)>& on_round = {});
+
+}  // namespace tagalong
