@@ -35,15 +35,26 @@ if(TAGALONG_WITH_ROSBAG)
   # not ship (its pluginlib-dev is the ROS2 one), and the CMake configs need
   # catkin; so the libraries are found one by one.
   find_path(ROSBAG_INCLUDE_DIR rosbag/bag.h)
+  # rosbag/bag.h includes <pluginlib/class_loader.hpp>, which Debian 12 ships
+  # (ROS2 pluginlib, the one librosbag_storage is built against) one folder
+  # deeper, with class_loader, rcpputils, rcutils and ament_index_cpp beside.
+  set(_rosbag_incs)
+  foreach(dep pluginlib class_loader rcpputils rcutils ament_index_cpp)
+    find_path(ROSBAG_DEP_INC_${dep} ${dep} PATH_SUFFIXES ${dep})
+    if(ROSBAG_DEP_INC_${dep})
+      list(APPEND _rosbag_incs ${ROSBAG_DEP_INC_${dep}})
+    endif()
+  endforeach()
   set(_rosbag_libs)
-  foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge roslz4 boost_filesystem)
+  foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge roslz4 boost_filesystem
+              class_loader rcpputils rcutils)
     find_library(ROSBAG_LIB_${lib} ${lib})
     if(ROSBAG_LIB_${lib})
       list(APPEND _rosbag_libs ${ROSBAG_LIB_${lib}})
     endif()
   endforeach()
   if(ROSBAG_INCLUDE_DIR AND ROSBAG_LIB_rosbag_storage AND ROSBAG_LIB_roscpp_serialization)
-    target_include_directories(tagalong SYSTEM PRIVATE ${ROSBAG_INCLUDE_DIR})
+    target_include_directories(tagalong SYSTEM PRIVATE ${ROSBAG_INCLUDE_DIR} ${_rosbag_incs})
     target_link_libraries(tagalong PRIVATE ${_rosbag_libs})
     target_compile_definitions(tagalong PRIVATE TAGALONG_HAVE_ROSBAG=1)
     message(STATUS "rosbag_storage: ${ROSBAG_LIB_rosbag_storage}")
