@@ -26,7 +26,28 @@ laser:
     - {name: single,        legs: [[0.0, 0.0]]}
 
 # --- tracking: cues, fusion, particle filter (sections 3.1, 3.4, 3.5) ---
-tracking: {}
+tracking:
+  cues: L+H+C           # the integrated value of section 3.5; ablations set a subset
+  d_a_mm: 50            # Eq. 10-12 neighbourhood (paper, section 6.2)
+  eval_scope: near      # V only at points near the particles (section 3.1); "all" for figures / Table 1
+  eval_radius_m: 1.0    # "near" = within this of the predicted particle centroid (our choice)
+  color_downsample: 4   # colour histograms on a 1/4-size frame (speed; our choice)
+  lost_support_min: 0.05  # lost when the best particle weight exp(-D^2/2s^2) V stays below this ...
+  lost_frames: 3          # ... for this many frames (our choice)
+  reacquire_min_c: 0.5    # re-acquire at the best colour match if its Bhattacharyya >= this (our choice)
+  seed: 1
+  person:               # the image region of a person standing at R (sections 3.3-3.4)
+    height_m: 1.7       # our choice: an average adult
+    width_m: 0.5
+    min_height_px: 24
+    min_visible: 0.5
+  particle_filter:
+    particles: 300
+    sigma_mm: 50        # sigma of Eq. 4 (paper), used as a standard deviation: exp(-D^2 / 2 sigma^2)
+    init_spread_m: 0.1  # noise of the initial particles (our choice)
+    process_noise_m: 0.05  # prediction noise added to Eq. 3 (our choice)
+    max_speed_mps: 2.0  # velocity estimates clipped to this (our choice)
+    velocity_gain: 0.3  # v low-passed: v = 0.7 v + 0.3 dx/T; 1.0 = Eq. 3's plain difference (our choice)
 
 # --- mapping: ICP, occupancy grid, moving-object removal (section 4) ---
 mapping: {}

@@ -1,0 +1,93 @@
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "core/error.hpp"
+#include "tracking/fusion.hpp"
+
+using namespace tagalong;
+using namespace tagalong::tracking;
+
+namespace {
+// Points 1 m apart, so that d_a = 50 mm sums each point with itself only.
+std::vector<Eigen::Vector2d> spaced(std::size_t n) {
+  std::vector<Eigen::Vector2d> xy;
+  for (std::size_t i = 0; i < n; ++i) xy.emplace_back(double(i), 0.0);
+  return xy;
+}
+}  // namespace
+
+TEST_CASE("PCA fusion matches a hand-computed 3x3 case") {
+  // L = H = (1,-1,1,-1) + offsets and scales, C = (1,1,-1,-1): after
+  // standardisation VL = VH = (1,-1,1,-1), VC = (1,1,-1,-1), VL.VC = 0, so
+  // Sigma = [[1,1,0],[1,1,0],[0,0,1]]: lambda = 2, (alpha,beta,gamma) =
+  // (1,1,0)/sqrt 2 and V = sqrt 2 VL + 2 sqrt 2.
+  const std::vector<std::array<double, 3>> raw = {
+      {10, 5, 0.9}, {6, 1, 0.9}, {10, 5, 0.1}, {6, 1, 0.1}};
+  const auto r = fuse(spaced(4), raw, CueSet::parse("L+H+C"), 0.05);
+  CHECK(r.lambda == doctest::Approx(2.0));
+  CHECK(r.coeff[0] == doctest::Approx(1 / std::sqrt(2.0)));
+  CHECK(r.coeff[1] == doctest::Approx(1 / std::sqrt(2.0)));
+  CHECK(std::abs(r.coeff[2]) < 1e-9);
+  const double VL[] = {1, -1, 1, -1}, VC[] = {1, 1, -1, -1};
+  for (int i = 0; i < 4; ++i) {
+    CHECK(r.VL[std::size_t(i)] == doctest::Approx(VL[i]));
+    CHECK(r.VH[std::size_t(i)] == doctest::Approx(VL[i]));
+    CHECK(r.VC[std::size_t(i)] == doctest::Approx(VC[i]));
+    CHECK(r.V[std::size_t(i)] == doctest::Approx(std::sqrt(2.0) * VL[i] + 2 * std::sqrt(2.0)));
+  }
+}
+
+TEST_CASE("PCA fusion zeroes a negative coefficient and reduces to fewer cues with the same code") {
+  // VL = (1,1,-1,-1)... with H anti-correlated to L in part: L=(2,1,0,-3),
+  // H=(2,1,0,-3) and C=-(L) would make the eigenvector (1,1,-1)/sqrt 3
+  // with lambda 3; the C component is then set to 0.
+  const std::vector<std::array<double, 3>> raw = {{2, 2, -2}, {1, 1, -1}, {0, 0, 0}, {-3, -3, 3}};
+  const auto r = fuse(spaced(4), raw, CueSet::parse("L+H+C"), 0.05);
+  CHECK(r.lambda == doctest::Approx(3.0));
+  CHECK(r.coeff[0] == doctest::Approx(1 / std::sqrt(3.0)));
+  CHECK(r.coeff[1] == doctest::Approx(1 / std::sqrt(3.0)));
+  CHECK(r.coeff[2] == 0.0);
+  for (std::size_t i = 0; i < 4; ++i)
+    CHECK(r.V[i] == doctest::Approx(2 / std::sqrt(3.0) * r.VL[i] + 2 * std::sqrt(3.0)));
+  // One cue: Sigma = [1], V = VL + 2; the other cues' values are ignored.
+  const auto one = fuse(spaced(4), raw, CueSet::parse("L"), 0.05);
+  CHECK(one.lambda == doctest::Approx(1.0));
+  CHECK(one.coeff[0] == doctest::Approx(1.0));
+  for (std::size_t i = 0; i < 4; ++i) {
+    CHECK(one.V[i] == doctest::Approx(one.VL[i] + 2));
+    CHECK(one.VC[i] == 0.0);
+  }
+  // Two uncorrelated cues (L, C of the first case): lambda 1, each one alone
+  // would be a principal axis; the result must still be one of them.
+  const std::vector<std::array<double, 3>> lc = {{1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1}};
+  const auto two = fuse(spaced(4), lc, CueSet::parse("L+C"), 0.05);
+  CHECK(two.lambda == doctest::Approx(1.0));
+  CHECK(two.coeff[0] * two.coeff[0] + two.coeff[2] * two.coeff[2] == doctest::Approx(1.0));
+}
+
+TEST_CASE("Neighbourhood sums within d_a and unavailable values") {
+  // Points 0 and 1 are 30 mm apart (summed together), point 2 and 3 far.
+  const std::vector<Eigen::Vector2d> xy = {{0, 0}, {0.03, 0}, {1, 0}, {2, 0}};
+  const std::vector<std::array<double, 3>> raw = {{1, NAN, 0}, {3, NAN, 0}, {0, NAN, 0}, {0, NAN, 0}};
+  const auto r = fuse(xy, raw, CueSet::parse("L+H"), 0.05);
+  // Ls = (4, 4, 0, 0): mean 2, sd 2 -> VL = (1, 1, -1, -1); H unavailable
+  // everywhere is constant and standardises to 0.
+  CHECK(r.VL[0] == doctest::Approx(1.0));
+  CHECK(r.VL[1] == doctest::Approx(1.0));
+  CHECK(r.VL[2] == doctest::Approx(-1.0));
+  for (double v : r.VH) CHECK(v == 0.0);
+  CHECK(r.lambda == doctest::Approx(1.0));
+}
+
+TEST_CASE("Cue sets parse and print; the seven subsets") {
+  CHECK(CueSet::parse("L+H+C").count() == 3);
+  CHECK(CueSet::parse("H+C").name() == "H+C");
+  CHECK_THROWS_AS(CueSet::parse("L+X"), InputError);
+  CHECK_THROWS_AS(CueSet::parse(""), InputError);
+  CHECK_THROWS_AS(CueSet::parse("L+L"), InputError);
+  CHECK_THROWS_AS(CueSet::parse("L+"), InputError);
+  const auto all = CueSet::all_subsets();
+  REQUIRE(all.size() == 7);
+  CHECK(all[6].name() == "L+H+C");
+}

@@ -1,0 +1,73 @@
+#include "tracking/fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <Eigen/Eigenvalues>
+
+namespace tagalong::tracking {
+
+FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std::array<double, 3>>& raw,
+                  const CueSet& cues, double d_a_m) {
+  const std::size_t n = std::min(xy.size(), raw.size());
+  FusionResult out;
+  out.VL.assign(n, 0);
+  out.VH.assign(n, 0);
+  out.VC.assign(n, 0);
+  out.V.assign(n, 0);
+  if (n == 0) return out;
+  std::vector<int> active;
+  for (int c = 0; c < 3; ++c)
+    if (cues.on[std::size_t(c)]) active.push_back(c);
+  const int m = int(active.size());
+  if (m == 0) return out;
+
+  // Unavailable values take the frame's lowest available value of that cue.
+  Eigen::MatrixXd X(n, m);
+  for (int a = 0; a < m; ++a) {
+    const int c = active[std::size_t(a)];
+    double lo = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(raw[i][std::size_t(c)])) lo = std::min(lo, raw[i][std::size_t(c)]);
+    if (!std::isfinite(lo)) lo = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      X(Eigen::Index(i), a) = std::isfinite(raw[i][std::size_t(c)]) ? raw[i][std::size_t(c)] : lo;
+  }
+  // Eq. 10-12: sums over the neighbourhood within d_a.
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(Eigen::Index(n), m);
+  const double d2 = d_a_m * d_a_m;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if ((xy[i] - xy[j]).squaredNorm() <= d2) S.row(Eigen::Index(i)) += X.row(Eigen::Index(j));
+  // Eq. 13-15: standardise.
+  Eigen::MatrixXd Z(Eigen::Index(n), m);
+  for (int a = 0; a < m; ++a) {
+    const double mean = S.col(a).mean();
+    const double sd = std::sqrt((S.col(a).array() - mean).square().mean());
+    Z.col(a) = sd > 1e-12 * std::max(1.0, std::abs(mean)) ? Eigen::VectorXd((S.col(a).array() - mean) / sd)
+                                                            : Eigen::VectorXd::Zero(Eigen::Index(n));
+  }
+  // Eq. 16: covariance of the standardised values (their means are 0).
+  const Eigen::MatrixXd cov = (Z.transpose() * Z) / double(n);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
+  const Eigen::Index top = m - 1;  // eigenvalues ascending
+  Eigen::VectorXd v = es.eigenvectors().col(top);
+  if (v.sum() < 0) v = -v;
+  out.lambda = std::max(0.0, es.eigenvalues()(top));
+  for (int a = 0; a < m; ++a) out.coeff[std::size_t(active[std::size_t(a)])] = std::max(0.0, v(a));
+  // Eq. 17.
+  const double shift = 2.0 * std::sqrt(out.lambda);
+  for (std::size_t i = 0; i < n; ++i) {
+    double V = shift;
+    for (int a = 0; a < m; ++a) {
+      const int c = active[std::size_t(a)];
+      const double z = Z(Eigen::Index(i), a);
+      (c == kL ? out.VL : c == kH ? out.VH : out.VC)[i] = z;
+      V += out.coeff[std::size_t(c)] * z;
+    }
+    out.V[i] = V;
+  }
+  return out;
+}
+
+}  // namespace tagalong::tracking

@@ -1,0 +1,33 @@
+#pragma once
+// Integration of the cues by PCA (paper section 3.5, Eq. 10-17).
+#include <array>
+#include <vector>
+#include <Eigen/Core>
+
+#include "tracking/cue_set.hpp"
+
+namespace tagalong::tracking {
+
+struct FusionResult {
+  // Per point, standardised neighbourhood sums (Eq. 13-15; 0 for cues not in
+  // the set) and the integrated value V (Eq. 17).
+  std::vector<double> VL, VH, VC, V;
+  std::array<double, 3> coeff{0, 0, 0};  // (alpha, beta, gamma) after zeroing negatives
+  double lambda = 0;                     // largest eigenvalue of the covariance
+};
+
+// raw[i] = (L, H, C) at point i (values of cues not in `cues` are ignored; a
+// NaN marks a cue unavailable at that point, e.g. outside the camera view, and
+// takes the lowest available value of that cue in the frame). Eq. 10-12 sum
+// each cue over the points within d_a_m (the point itself included); Eq.
+// 13-15 standardise by the mean and standard deviation over the points (the
+// paper writes "variance"; dividing by it would not standardise, so we use the
+// deviation; population statistics, 1/n); Eq. 16 is the covariance of the
+// standardised values; Eq. 17 takes the principal eigenvector (sign chosen so
+// that its components sum to >= 0) and its eigenvalue, zeroing negative
+// components. A cue constant over the frame standardises to 0. With one or two
+// cues the same code gives the 1x1 or 2x2 fusion.
+FusionResult fuse(const std::vector<Eigen::Vector2d>& xy_m, const std::vector<std::array<double, 3>>& raw,
+                  const CueSet& cues, double d_a_m);
+
+}  // namespace tagalong::tracking

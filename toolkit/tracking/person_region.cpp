@@ -1,0 +1,33 @@
+#include "tracking/person_region.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tagalong::tracking {
+
+std::optional<cv::Rect> person_region(const CameraModel& cam, const Eigen::Vector2d& p, const PersonRegionOptions& opt) {
+  const Eigen::Vector2d cam_xy(cam.mount().x_m, cam.mount().y_m);
+  const Eigen::Vector2d ray = p - cam_xy;
+  if (ray.norm() < 1e-6) return std::nullopt;
+  // Half the width across the line of sight, so the box is symmetric about the person.
+  const Eigen::Vector2d side = Eigen::Vector2d(-ray.y(), ray.x()).normalized() * (opt.width_m / 2);
+  const auto head = cam.project({p.x(), p.y(), opt.height_m});
+  const auto foot = cam.project({p.x(), p.y(), 0.0});
+  const auto l = cam.project({p.x() + side.x(), p.y() + side.y(), opt.height_m / 2});
+  const auto r = cam.project({p.x() - side.x(), p.y() - side.y(), opt.height_m / 2});
+  if (!head || !foot || !l || !r) return std::nullopt;
+  const double x0 = std::min(l->x(), r->x()), x1 = std::max(l->x(), r->x());
+  const double y0 = std::min(head->y(), foot->y()), y1 = std::max(head->y(), foot->y());
+  if (!(std::isfinite(x0) && std::isfinite(x1) && std::isfinite(y0) && std::isfinite(y1))) return std::nullopt;
+  if (y1 - y0 < opt.min_height_px) return std::nullopt;
+  // Guard against absurd boxes (a point at the camera) before rounding to int.
+  if (x1 - x0 > 1e5 || y1 - y0 > 1e5) return std::nullopt;
+  const cv::Rect full(int(std::lround(x0)), int(std::lround(y0)), std::max(1, int(std::lround(x1 - x0))),
+                      std::max(1, int(std::lround(y1 - y0))));
+  const cv::Rect img(0, 0, cam.intrinsics().width_px, cam.intrinsics().height_px);
+  const cv::Rect in = full & img;
+  if (in.area() < opt.min_visible * full.area()) return std::nullopt;
+  return in;
+}
+
+}  // namespace tagalong::tracking

@@ -1,0 +1,196 @@
+#include "tracking/tracker.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.hpp"
+#include "laser/representative_points.hpp"
+
+namespace tagalong::tracking {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
+
+struct Tracker::Images {
+  cv::Mat gray;       // full size, for H
+  cv::Mat hsv_small;  // 1/color_downsample, for C
+  bool ok = false;
+};
+
+Tracker::Tracker(const TrackerOptions& opt, std::optional<CameraModel> camera, std::shared_ptr<const RegionScorer> hog)
+    : opt_(opt), cam_(std::move(camera)), hog_(std::move(hog)), pf_(opt.pf), rng_(opt.seed) {
+  if (opt_.cues.count() == 0) throw InputError("", "tracking.cues", "needs at least one cue");
+  if (opt_.cues.has(kH) && !hog_)
+    throw InputError("", "tracking.cues", "the H (HOG) cue needs a classifier model (--model)");
+}
+
+std::optional<cv::Rect> Tracker::region(const Eigen::Vector2d& p) const {
+  if (!cam_) return std::nullopt;
+  return person_region(*cam_, p, opt_.region);
+}
+
+double Tracker::color_at(const Images& im, const Eigen::Vector2d& p) const {
+  if (!im.ok || target_hist_.empty()) return NAN;
+  const auto r = region(p);
+  if (!r) return NAN;
+  const int ds = opt_.color_downsample;
+  const cv::Rect small(r->x / ds, r->y / ds, std::max(1, r->width / ds), std::max(1, r->height / ds));
+  const vision::HsHistogram h = vision::hs_histogram(im.hsv_small, small);
+  return h.empty() ? NAN : vision::bhattacharyya(target_hist_, h);
+}
+
+void Tracker::start(const LaserScan& scan, const cv::Mat* bgr, const Eigen::Vector2d& target) {
+  if (scan.size() > 0 && (!matcher_ || matcher_->angle_increment_rad() != std::abs(double(scan.angle_increment_rad))))
+    matcher_ = std::make_unique<laser::LegTemplateMatcher>(opt_.laser, scan.angle_increment_rad,
+                                                           std::max(1.0, double(scan.range_max_m)));
+  target_hist_ = {};
+  if (bgr && !bgr->empty() && cam_) {
+    const int ds = opt_.color_downsample;
+    cv::Mat small;
+    cv::resize(*bgr, small, cv::Size(std::max(1, bgr->cols / ds), std::max(1, bgr->rows / ds)), 0, 0, cv::INTER_NEAREST);
+    const cv::Mat hsv = vision::to_hsv(small);
+    if (const auto r = region(target))
+      target_hist_ = vision::hs_histogram(hsv, cv::Rect(r->x / ds, r->y / ds, std::max(1, r->width / ds),
+                                                        std::max(1, r->height / ds)));
+  }
+  pf_.init(target, rng_);
+  lost_ = false;
+  misses_ = 0;
+}
+
+void Tracker::evaluate(const LaserScan& scan, const Images& im, std::vector<PointRecord>& pts, CueTimes& t) const {
+  if (opt_.cues.has(kL)) {
+    const auto t0 = Clock::now();
+    for (auto& p : pts) {
+      laser::RepresentativePoint rp;
+      rp.beam = p.beam;
+      rp.range_m = (scan.mount.inverse() * p.xy_m).norm();
+      p.L = matcher_->score(scan, rp).L;
+    }
+    t.L_ms += ms_since(t0);
+  }
+  if (opt_.cues.has(kH) && im.ok) {
+    const auto t0 = Clock::now();
+    for (auto& p : pts)
+      if (const auto r = region(p.xy_m)) p.H = hog_->score(im.gray, *r);
+    t.H_ms += ms_since(t0);
+  }
+  if (opt_.cues.has(kC)) {
+    const auto t0 = Clock::now();
+    for (auto& p : pts) p.C = color_at(im, p.xy_m);
+    t.C_ms += ms_since(t0);
+  }
+}
+
+FrameResult Tracker::step(const LaserScan& scan, const cv::Mat* bgr, const Pose2* ego, double dt_s, bool keep_all) {
+  if (!pf_.initialised()) throw RuntimeError("tracker: step() before start()");
+  FrameResult out;
+  if (scan.size() == 0 || scan.valid.size() != scan.size()) {
+    out.estimate_m = pf_.particles().empty() ? Eigen::Vector2d(0, 0) : pf_.estimate(0);
+    out.lost = lost_;
+    return out;
+  }
+  if (!matcher_ || matcher_->angle_increment_rad() != std::abs(double(scan.angle_increment_rad)))
+    matcher_ = std::make_unique<laser::LegTemplateMatcher>(opt_.laser, scan.angle_increment_rad,
+                                                           std::max(1.0, double(scan.range_max_m)));
+  auto t0 = Clock::now();
+  if (ego) pf_.apply_ego_motion(*ego);
+  pf_.predict(dt_s, rng_);
+  out.times.filter_ms += ms_since(t0);
+
+  t0 = Clock::now();
+  const auto reps = laser::representative_points(scan, opt_.laser);
+  Eigen::Vector2d centre(0, 0);
+  for (const auto& x : pf_.particles()) centre += x;
+  centre /= double(pf_.particles().size());
+  const bool all = keep_all || lost_ || opt_.eval_scope == "all";
+  const double r2 = opt_.eval_radius_m * opt_.eval_radius_m;
+  out.points.reserve(reps.size());
+  for (const auto& rp : reps) {
+    PointRecord p;
+    p.beam = rp.beam;
+    p.angle_rad = rp.angle_rad;
+    p.xy_m = scan.mount * rp.xy_m;
+    if (all || (p.xy_m - centre).squaredNorm() <= r2) out.points.push_back(p);
+  }
+  out.times.points_ms = ms_since(t0);
+
+  Images im;
+  if (bgr && !bgr->empty() && cam_ && (opt_.cues.has(kH) || opt_.cues.has(kC) || lost_)) {
+    t0 = Clock::now();
+    if (opt_.cues.has(kH)) cv::cvtColor(*bgr, im.gray, cv::COLOR_BGR2GRAY);
+    out.times.H_ms += ms_since(t0);
+    t0 = Clock::now();
+    const int ds = opt_.color_downsample;
+    cv::Mat small;
+    cv::resize(*bgr, small, cv::Size(std::max(1, bgr->cols / ds), std::max(1, bgr->rows / ds)), 0, 0, cv::INTER_NEAREST);
+    im.hsv_small = vision::to_hsv(small);
+    im.ok = true;
+    out.times.C_ms += ms_since(t0);
+  }
+  evaluate(scan, im, out.points, out.times);
+
+  t0 = Clock::now();
+  std::vector<Eigen::Vector2d> xy(out.points.size());
+  std::vector<std::array<double, 3>> raw(out.points.size());
+  for (std::size_t i = 0; i < out.points.size(); ++i) {
+    xy[i] = out.points[i].xy_m;
+    raw[i] = {out.points[i].L, out.points[i].H, out.points[i].C};
+  }
+  out.fusion = fuse(xy, raw, opt_.cues, opt_.d_a_mm / 1000.0);
+  for (std::size_t i = 0; i < out.points.size(); ++i) {
+    auto& p = out.points[i];
+    p.VL = out.fusion.VL[i];
+    p.VH = out.fusion.VH[i];
+    p.VC = out.fusion.VC[i];
+    p.V = out.fusion.V[i];
+    if (out.best_point < 0 || p.V > out.points[std::size_t(out.best_point)].V) out.best_point = int(i);
+  }
+  out.times.fusion_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  if (lost_) {
+    // Re-acquire: with the colour model when the colour cue is in use, else
+    // the highest-valued point of the whole scan.
+    int pick = -1;
+    if (opt_.cues.has(kC) && has_color_model()) {
+      double best = opt_.reacquire_min_c;
+      for (std::size_t i = 0; i < out.points.size(); ++i)
+        if (std::isfinite(out.points[i].C) && out.points[i].C >= best) {
+          best = out.points[i].C;
+          pick = int(i);
+        }
+    } else {
+      pick = out.best_point;
+    }
+    if (pick >= 0) {
+      pf_.init(out.points[std::size_t(pick)].xy_m, rng_);
+      lost_ = false;
+      misses_ = 0;
+      ++recoveries_;
+      out.reacquired = true;
+    }
+  }
+  out.support = pf_.weight(xy, out.fusion.V);
+  if (!out.reacquired) {
+    misses_ = out.support < opt_.lost_support_min ? misses_ + 1 : 0;
+    if (!lost_ && misses_ >= opt_.lost_frames) {
+      lost_ = true;
+      out.lost_now = true;
+      ++losses_;
+    }
+  }
+  out.estimate_m = pf_.estimate(dt_s);
+  pf_.resample(rng_);
+  out.lost = lost_;
+  out.times.filter_ms += ms_since(t0);
+  return out;
+}
+
+}  // namespace tagalong::tracking

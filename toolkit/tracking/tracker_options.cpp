@@ -1,0 +1,57 @@
+#include "tracking/tracker_options.hpp"
+
+#include <cmath>
+
+namespace tagalong::tracking {
+
+TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
+  TrackerOptions o;
+  o.laser = laser::LaserOptions::from_yaml(root.child("laser"));
+  const ConfigReader c = root.child("tracking");
+  c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_downsample", "lost_support_min",
+                "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter"});
+  std::string cues = o.cues.name();
+  c.get("cues", cues);
+  o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
+  c.get("d_a_mm", o.d_a_mm);
+  c.get("eval_scope", o.eval_scope);
+  c.get("eval_radius_m", o.eval_radius_m);
+  c.get("color_downsample", o.color_downsample);
+  c.get("lost_support_min", o.lost_support_min);
+  c.get("lost_frames", o.lost_frames);
+  c.get("reacquire_min_c", o.reacquire_min_c);
+  c.get("seed", o.seed);
+  const ConfigReader p = c.child("person");
+  p.allow_only({"height_m", "width_m", "min_height_px", "min_visible"});
+  p.get("height_m", o.region.height_m);
+  p.get("width_m", o.region.width_m);
+  p.get("min_height_px", o.region.min_height_px);
+  p.get("min_visible", o.region.min_visible);
+  const ConfigReader f = c.child("particle_filter");
+  f.allow_only({"particles", "sigma_mm", "init_spread_m", "process_noise_m", "max_speed_mps", "velocity_gain"});
+  f.get("particles", o.pf.particles);
+  f.get("sigma_mm", o.pf.sigma_mm);
+  f.get("init_spread_m", o.pf.init_spread_m);
+  f.get("process_noise_m", o.pf.process_noise_m);
+  f.get("max_speed_mps", o.pf.max_speed_mps);
+  f.get("velocity_gain", o.pf.velocity_gain);
+  if (!(o.pf.velocity_gain > 0 && o.pf.velocity_gain <= 1)) f.fail("velocity_gain", "must be in (0, 1]");
+
+  auto pos = [&](const ConfigReader& r, const char* key, double v) {
+    if (!std::isfinite(v) || v <= 0) r.fail(key, "must be a positive number");
+  };
+  pos(c, "d_a_mm", o.d_a_mm);
+  pos(c, "eval_radius_m", o.eval_radius_m);
+  pos(p, "height_m", o.region.height_m);
+  pos(p, "width_m", o.region.width_m);
+  pos(f, "sigma_mm", o.pf.sigma_mm);
+  if (o.eval_scope != "near" && o.eval_scope != "all") c.fail("eval_scope", "must be 'near' or 'all'");
+  if (o.color_downsample < 1 || o.color_downsample > 16) c.fail("color_downsample", "must be 1..16");
+  if (o.lost_frames < 1) c.fail("lost_frames", "must be >= 1");
+  if (o.pf.particles < 1 || o.pf.particles > 1000000) f.fail("particles", "must be 1..1000000");
+  if (!(o.pf.init_spread_m >= 0) || !(o.pf.process_noise_m >= 0) || !(o.pf.max_speed_mps > 0))
+    f.fail("process_noise_m", "noise must be >= 0 and max_speed_mps > 0");
+  return o;
+}
+
+}  // namespace tagalong::tracking

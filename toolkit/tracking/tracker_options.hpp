@@ -1,0 +1,39 @@
+#pragma once
+// Options of the three-cue tracker; defaults equal configs/paper.yaml
+// sections `laser` and `tracking`.
+#include <cstdint>
+#include <string>
+
+#include "core/config.hpp"
+#include "laser/laser_options.hpp"
+#include "tracking/cue_set.hpp"
+#include "tracking/particle_filter.hpp"
+#include "tracking/person_region.hpp"
+
+namespace tagalong::tracking {
+
+struct TrackerOptions {
+  laser::LaserOptions laser;
+  PersonRegionOptions region;
+  ParticleFilterOptions pf;
+  CueSet cues;                      // L+H+C
+  double d_a_mm = 50.0;             // Eq. 10-12 neighbourhood (paper, section 6.2)
+  // Which representative points get V: "near" = within eval_radius_m of the
+  // predicted particle centroid (the paper evaluates only points close to
+  // particles), "all" = every point (for the Table 1 measure and the figures).
+  std::string eval_scope = "near";
+  double eval_radius_m = 1.0;
+  int color_downsample = 4;         // colour histograms on a 1/4-size frame (speed; our choice)
+  // Lost target: support (largest unnormalised particle weight, Eq. 4) below
+  // lost_support_min for lost_frames frames in a row.
+  double lost_support_min = 0.05;
+  int lost_frames = 3;
+  // Re-acquisition: the point with the best colour match, if at least this.
+  double reacquire_min_c = 0.5;
+  std::uint64_t seed = 1;
+
+  // Reads the `laser` and `tracking` sections of a whole config.
+  static TrackerOptions from_yaml(const ConfigReader& root);
+};
+
+}  // namespace tagalong::tracking
