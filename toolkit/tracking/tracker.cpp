@@ -23,7 +23,7 @@ struct Tracker::Images {
   bool ok = false;
 };
 
-Tracker::Tracker(const TrackerOptions& opt, std::optional<CameraModel> camera, std::shared_ptr<const RegionScorer> hog)
+Tracker::Tracker(const TrackerOptions& opt, std::optional<CameraModel> camera, std::shared_ptr<RegionScorer> hog)
     : opt_(opt), cam_(std::move(camera)), hog_(std::move(hog)), pf_(opt.pf), rng_(opt.seed) {
   if (opt_.cues.count() == 0) throw InputError("", "tracking.cues", "needs at least one cue");
   if (opt_.cues.has(kH) && !hog_)
@@ -77,8 +77,13 @@ void Tracker::evaluate(const LaserScan& scan, const Images& im, std::vector<Poin
   }
   if (opt_.cues.has(kH) && im.ok) {
     const auto t0 = Clock::now();
+    const double aspect = hog_->window_aspect();
     for (auto& p : pts)
-      if (const auto r = region(p.xy_m)) p.H = hog_->score(im.gray, *r);
+      if (const auto r = region(p.xy_m)) {
+        // The person box at the classifier window's aspect, same centre and height.
+        const int w = std::max(1, int(std::lround(r->height * aspect)));
+        p.H = hog_->score(cv::Rect(r->x + r->width / 2 - w / 2, r->y, w, r->height));
+      }
     t.H_ms += ms_since(t0);
   }
   if (opt_.cues.has(kC)) {
@@ -124,7 +129,10 @@ FrameResult Tracker::step(const LaserScan& scan, const cv::Mat* bgr, const Pose2
   Images im;
   if (bgr && !bgr->empty() && cam_ && (opt_.cues.has(kH) || opt_.cues.has(kC) || lost_)) {
     t0 = Clock::now();
-    if (opt_.cues.has(kH)) cv::cvtColor(*bgr, im.gray, cv::COLOR_BGR2GRAY);
+    if (opt_.cues.has(kH)) {
+      cv::cvtColor(*bgr, im.gray, cv::COLOR_BGR2GRAY);
+      hog_->set_frame(im.gray);
+    }
     out.times.H_ms += ms_since(t0);
     t0 = Clock::now();
     const int ds = opt_.color_downsample;

@@ -48,7 +48,7 @@ class Tracker {
  public:
   // `camera`: needed for H and C (without it those cues are unavailable at
   // every point). `hog`: needed when the cue set has H (InputError otherwise).
-  Tracker(const TrackerOptions& opt, std::optional<CameraModel> camera, std::shared_ptr<const RegionScorer> hog);
+  Tracker(const TrackerOptions& opt, std::optional<CameraModel> camera, std::shared_ptr<RegionScorer> hog);
 
   // Before following: the colour model from the target's region in `bgr` (if
   // any) and particles around `target_base_m`.
@@ -73,7 +73,7 @@ class Tracker {
 
   TrackerOptions opt_;
   std::optional<CameraModel> cam_;
-  std::shared_ptr<const RegionScorer> hog_;
+  std::shared_ptr<RegionScorer> hog_;
   std::unique_ptr<laser::LegTemplateMatcher> matcher_;
   ParticleFilter pf_;
   Rng rng_;
