@@ -23,26 +23,46 @@ BoostOptions BoostOptions::from_yaml(const ConfigReader& c) {
 
 namespace {
 
-// Per-bin weights of positives [0, B) and negatives [B, 2B) of one dimension.
-// Samples are ordered positives first; four partial histograms break the
-// store-to-load chain when neighbouring samples share a bin. Partial sums are
-// float (each holds at most a quarter of the samples), combined in double.
-void bin_weights(const std::uint8_t* code, const float* w, int n_pos, int n, int B, double* out) {
-  float h[4][2 * 256];
-  for (auto& row : h) std::fill(row, row + 2 * B, 0.f);
+// Per-bin weights of positives [0, B) and negatives [B, 2B) of up to kGroup
+// dimensions in one pass over the samples (positives first): each sample's
+// weight is loaded once for all of them, and even and odd samples go to
+// separate partial histograms, so neighbouring samples in the same bin do not
+// wait for each other. Partial sums are float (each holds at most half of one
+// class), combined in double. A dimension's result depends only on its own
+// codes and the weights, never on the group it is in.
+constexpr int kGroup = 4;
+
+void bin_weights(const std::uint8_t* const* code, int ndims, const float* w, int n_pos, int n, int B, double* const* out) {
+  alignas(64) float h[kGroup][2][2 * 256];
+  for (int g = 0; g < ndims; ++g)
+    for (auto& row : h[g]) std::fill(row, row + 2 * B, 0.f);
   auto run = [&](int begin, int end, int off) {
-    int i = begin;
-    for (; i + 4 <= end; i += 4) {
-      h[0][off + code[i]] += w[i];
-      h[1][off + code[i + 1]] += w[i + 1];
-      h[2][off + code[i + 2]] += w[i + 2];
-      h[3][off + code[i + 3]] += w[i + 3];
+    if (ndims == kGroup) {
+      const std::uint8_t *c0 = code[0], *c1 = code[1], *c2 = code[2], *c3 = code[3];
+      int i = begin;
+      for (; i + 2 <= end; i += 2) {
+        const float w0 = w[i], w1 = w[i + 1];
+        h[0][0][off + c0[i]] += w0;
+        h[1][0][off + c1[i]] += w0;
+        h[2][0][off + c2[i]] += w0;
+        h[3][0][off + c3[i]] += w0;
+        h[0][1][off + c0[i + 1]] += w1;
+        h[1][1][off + c1[i + 1]] += w1;
+        h[2][1][off + c2[i + 1]] += w1;
+        h[3][1][off + c3[i + 1]] += w1;
+      }
+      for (; i < end; ++i)
+        for (int g = 0; g < kGroup; ++g) h[g][i & 1][off + code[g][i]] += w[i];
+    } else {
+      for (int i = begin; i < end; ++i)
+        for (int g = 0; g < ndims; ++g) h[g][i & 1][off + code[g][i]] += w[i];
     }
-    for (; i < end; ++i) h[0][off + code[i]] += w[i];
   };
+  // Parity by absolute index keeps each partial sum's order fixed.
   run(0, n_pos, 0);
   run(n_pos, n, B);
-  for (int j = 0; j < 2 * B; ++j) out[j] = (double(h[0][j]) + double(h[1][j])) + (double(h[2][j]) + double(h[3][j]));
+  for (int g = 0; g < ndims; ++g)
+    for (int j = 0; j < 2 * B; ++j) out[g][j] = double(h[g][0][j]) + double(h[g][1][j]);
 }
 
 }  // namespace
@@ -75,27 +95,36 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
   const double eps = opt.eps > 0 ? opt.eps : 1.0 / N;
   std::vector<double> F(std::size_t(N), 0.0);  // strong value H of each sample so far
   std::vector<double> z(static_cast<std::size_t>(D));
+  std::vector<double> W_all(std::size_t(D) * 2 * B);  // this round's bin weights of every dimension
 
   BoostResult res;
   BoostedModel& m = res.model;
   m.hog = hog;
   m.bins = B;
   for (int t = 0; t < opt.weak; ++t) {
+    const int groups = (D + kGroup - 1) / kGroup;
 #pragma omp parallel for schedule(static) num_threads(std::max(1, opt.threads))
-    for (int d = 0; d < D; ++d) {
-      double W[512];
-      bin_weights(codes.data() + std::size_t(d) * N, w.data(), P, N, B, W);
-      double s = 0;
-      for (int j = 0; j < B; ++j) s += std::sqrt(W[j] * W[B + j]);
-      z[std::size_t(d)] = 2 * s;
+    for (int g = 0; g < groups; ++g) {
+      const int d0 = g * kGroup, nd = std::min(kGroup, D - d0);
+      const std::uint8_t* code[kGroup];
+      double* out[kGroup];
+      for (int k = 0; k < nd; ++k) {
+        code[k] = codes.data() + std::size_t(d0 + k) * N;
+        out[k] = W_all.data() + std::size_t(d0 + k) * 2 * B;
+      }
+      bin_weights(code, nd, w.data(), P, N, B, out);
+      for (int k = 0; k < nd; ++k) {
+        double s = 0;
+        for (int j = 0; j < B; ++j) s += std::sqrt(out[k][j] * out[k][B + j]);
+        z[std::size_t(d0 + k)] = 2 * s;
+      }
     }
     int best = 0;
     for (int d = 1; d < D; ++d)
       if (z[std::size_t(d)] < z[std::size_t(best)]) best = d;  // strict: ties keep the lowest index
 
-    double W[512];
+    const double* W = W_all.data() + std::size_t(best) * 2 * B;
     const std::uint8_t* code = codes.data() + std::size_t(best) * N;
-    bin_weights(code, w.data(), P, N, B, W);
     m.feature.push_back(best);
     m.lo.push_back(q.lo[std::size_t(best)]);
     m.inv_width.push_back(q.inv_width[std::size_t(best)]);
