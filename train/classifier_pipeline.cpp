@@ -31,7 +31,9 @@ nlohmann::json TrainReport::to_json() const {
   return {{"methods", methods_j},
           {"train_samples", train_samples},
           {"train_positives", train_positives},
-          {"seconds", {{"load", load_seconds}, {"hog", hog_seconds}, {"quantise", quantise_seconds}, {"boost", boost_seconds}}},
+          {"seconds", {{"load", load_seconds}, {"hog", hog_seconds}, {"quantise", quantise_seconds}, {"boost", boost_seconds},
+                       {"bootstrap", bootstrap_seconds}}},
+          {"bootstrap_negatives", mined_negatives},
           {"train_error", model.metrics.count("train_error") ? model.metrics.at("train_error") : 0.0},
           {"training_digest", model.training_digest}};
 }
@@ -55,44 +57,70 @@ TrainReport run_training(const TrainRequest& req) {
                          " pedestrians) in " + std::to_string(r.load_seconds) + " s");
 
   t0 = Clock::now();
-  const FeatureMatrix f = hog_features(train.images, req.hog, req.threads);
+  FeatureMatrix f = hog_features(train.images, req.hog, req.threads);
   r.hog_seconds = since(t0);
-  t0 = Clock::now();
-  const QuantisedFeatures q = quantise_features(f, req.boost.bins, req.threads);
-  r.quantise_seconds = since(t0);
-
-  t0 = Clock::now();
+  std::vector<std::int8_t> labels = train.labels;
+  std::vector<std::string> files = train.files;
   BoostOptions bo = req.boost;
   bo.threads = req.threads;
-  BoostResult br;
-  {
-    Progress prog("real adaboost", std::size_t(bo.weak));
-    br = train_real_adaboost(q, train.labels, req.hog, bo, [&](int) { prog.tick(); });
+  auto boost_once = [&](const std::string& label) {
+    auto tq = Clock::now();
+    const QuantisedFeatures q = quantise_features(f, bo.bins, req.threads);
+    const double qs = since(tq);
+    tq = Clock::now();
+    Progress prog(label, std::size_t(bo.weak));
+    BoostResult br = train_real_adaboost(q, labels, req.hog, bo, [&](int) { prog.tick(); });
     prog.finish();
+    return std::make_pair(std::move(br), std::make_pair(qs, since(tq)));
+  };
+  {
+    auto [br, secs] = boost_once("real adaboost");
+    r.quantise_seconds = secs.first;
+    r.boost_seconds = secs.second;
+    r.model = std::move(br.model);
   }
-  r.boost_seconds = since(t0);
-  r.model = std::move(br.model);
-  r.model.training_digest = file_list_digest(train.files);
-  r.model.metrics["train_seconds"] = r.hog_seconds + r.quantise_seconds + r.boost_seconds;
-  r.model.metrics["hog_seconds"] = r.hog_seconds;
-  r.model.metrics["boost_seconds"] = r.boost_seconds;
-  r.model.metrics["train_samples"] = double(r.train_samples);
   note(req.progress, "boosted " + std::to_string(bo.weak) + " weak learners in " + std::to_string(r.boost_seconds) +
                          " s (HOG " + std::to_string(r.hog_seconds) + " s), training error " +
                          std::to_string(r.model.metrics["train_error"]));
+  if (!req.bootstrap.frames_dir.empty()) {
+    t0 = Clock::now();
+    for (int round = 0; round < req.bootstrap.rounds; ++round) {
+      const MinedNegatives mined = mine_hard_negatives(r.model, req.bootstrap, req.threads);
+      r.mined_negatives.push_back(mined.crops.size());
+      note(req.progress, "bootstrap round " + std::to_string(round + 1) + ": " + std::to_string(mined.false_positives) +
+                             " false positives in " + std::to_string(mined.windows_scanned) + " windows of " +
+                             std::to_string(mined.frames) + " frames; adding " + std::to_string(mined.crops.size()));
+      if (mined.crops.empty()) break;
+      const FeatureMatrix extra = hog_features(mined.crops, req.hog, req.threads);
+      f.values.insert(f.values.end(), extra.values.begin(), extra.values.end());
+      f.rows += extra.rows;
+      labels.insert(labels.end(), std::size_t(extra.rows), std::int8_t(-1));
+      for (const auto& n : mined.names) files.push_back("bootstrap" + std::to_string(round + 1) + "/" + n);
+      auto [br, secs] = boost_once("bootstrap retrain");
+      r.model = std::move(br.model);
+    }
+    r.bootstrap_seconds = since(t0);
+    r.model.metrics["bootstrap_seconds"] = r.bootstrap_seconds;
+    r.model.metrics["bootstrap_negatives"] = double(f.rows) - double(train.labels.size());
+  }
+  r.model.training_digest = file_list_digest(files);
+  r.model.metrics["train_seconds"] = r.hog_seconds + r.quantise_seconds + r.boost_seconds;
+  r.model.metrics["hog_seconds"] = r.hog_seconds;
+  r.model.metrics["boost_seconds"] = r.boost_seconds;
+  r.model.metrics["train_samples"] = double(f.rows);
 
-  MethodResult ours{"real_adaboost", r.hog_seconds + r.quantise_seconds + r.boost_seconds, bo.weak, {}, {}};
+  MethodResult ours{"real_adaboost", r.hog_seconds + r.quantise_seconds + r.boost_seconds + r.bootstrap_seconds, bo.weak, {}, {}};
   std::vector<std::unique_ptr<ScoreModel>> baselines;
   std::vector<MethodResult> base_results;
   if (req.compare) {
     const int cvw = req.cv_boost_weak < 0 ? bo.weak : req.cv_boost_weak;
     note(req.progress, "training cv::ml::Boost REAL with " + std::to_string(cvw) + " stumps on the same features");
     t0 = Clock::now();
-    baselines.push_back(train_cv_boost_real(f, train.labels, cvw));
+    baselines.push_back(train_cv_boost_real(f, labels, cvw));
     base_results.push_back({"cv_boost_real", r.hog_seconds + since(t0), cvw, {}, {}});
     note(req.progress, "  done in " + std::to_string(base_results.back().train_seconds) + " s; training linear SVM");
     t0 = Clock::now();
-    baselines.push_back(train_linear_svm(f, train.labels));
+    baselines.push_back(train_linear_svm(f, labels));
     base_results.push_back({"linear_svm", r.hog_seconds + since(t0), 0, {}, {}});
     note(req.progress, "  done in " + std::to_string(base_results.back().train_seconds) + " s");
   }

@@ -7,6 +7,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+#include "train/bootstrap.hpp"
 #include "train/daimler.hpp"
 #include "train/evaluation.hpp"
 #include "train/features.hpp"
@@ -26,6 +27,10 @@ struct TrainRequest {
   bool compare = false;     // also train cv::ml::Boost REAL and a linear SVM
   int cv_boost_weak = -1;   // weak learners for cv::ml::Boost; < 0: same as boost.weak
   bool progress = true;
+  // Bootstrapping: when frames_dir is set, `rounds` retrainings each adding
+  // the hard negatives mined from the frames (the baselines then train on
+  // the same enlarged set).
+  BootstrapOptions bootstrap;
 };
 
 struct MethodResult {
@@ -40,6 +45,8 @@ struct TrainReport {
   BoostedModel model;
   std::size_t train_samples = 0, train_positives = 0;
   double load_seconds = 0, hog_seconds = 0, quantise_seconds = 0, boost_seconds = 0;
+  double bootstrap_seconds = 0;           // mining + retraining
+  std::vector<std::size_t> mined_negatives;  // per bootstrap round
   std::vector<MethodResult> methods;  // real_adaboost first
   nlohmann::json to_json() const;     // {"methods": [...], ...}
 };

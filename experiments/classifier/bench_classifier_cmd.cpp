@@ -35,8 +35,17 @@ struct Timer {
     getrusage(RUSAGE_SELF, &u);
     return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
   }
+  double t0 = thread_now();
+  // CPU of the calling thread only: idle OpenMP workers spin for a while
+  // after a parallel region, which process CPU time would count.
+  static double thread_now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+  }
   double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(); }
   double cpu() const { return cpu_now() - c0; }
+  double thread_cpu() const { return thread_now() - t0; }
 };
 
 struct BenchOptions {
@@ -108,7 +117,7 @@ int run_bench(const BenchOptions& o) {
   t = Timer();
   std::uint64_t sum = 0;
   for (std::size_t i = 0; i < q.codes.size(); ++i) sum += q.codes[i];
-  const double pass_cpu = t.cpu() > 0 ? t.cpu() : t.wall();
+  const double pass_cpu = t.thread_cpu();
   j["checksum"] = sum;
   // One boosting round on one thread, for the per-round CPU cost.
   BoostOptions one = bo;
@@ -116,7 +125,7 @@ int run_bench(const BenchOptions& o) {
   one.weak = 5;
   t = Timer();
   (void)train_real_adaboost(q, train.labels, cfg.hog, one);
-  const double round_cpu_1thread = t.cpu() / 5;
+  const double round_cpu_1thread = t.thread_cpu() / 5;
 
   const LabelledCrops test = load_daimler(dir, {"T1"}, dopt);
   const FeatureMatrix tf = hog_features(test.images, cfg.hog, bo.threads);
@@ -157,8 +166,8 @@ int run_bench(const BenchOptions& o) {
     windows += sc.size();
     checksum += sc.empty() ? 0 : sc[0];
     ++reps;
-  } while (t.wall() < 1.0);
-  const double scan_cpu = t.cpu() > 0 ? t.cpu() : t.wall();
+  } while (t.thread_cpu() < 1.0);
+  const double scan_cpu = t.thread_cpu();
   const double windows_per_s = double(windows) / scan_cpu;
   // Region path through a pyramid, random person-sized boxes.
   t = Timer();
@@ -172,7 +181,7 @@ int run_bench(const BenchOptions& o) {
   }
   t = Timer();
   for (const cv::Rect& b : boxes) checksum += score_region(br.model, pyramid, b);
-  const double region_cpu = t.cpu() > 0 ? t.cpu() : t.wall();
+  const double region_cpu = t.thread_cpu();
   // Baseline: OpenCV HOG per window, then the same model.
   cv::HOGDescriptor cvhog(cfg.hog.window, cfg.hog.block, cfg.hog.block_stride, cfg.hog.cell, cfg.hog.bins, 1,
                           cfg.hog.win_sigma, cv::HOGDescriptor::L2Hys, cfg.hog.l2hys_clip, cfg.hog.gamma_correction,
@@ -187,8 +196,8 @@ int run_bench(const BenchOptions& o) {
       checksum += br.model.score(d.data());
       ++base_windows;
     }
-  } while (t.wall() < 1.0);
-  const double base_cpu = t.cpu() > 0 ? t.cpu() : t.wall();
+  } while (t.thread_cpu() < 1.0);
+  const double base_cpu = t.thread_cpu();
   j["scan_checksum"] = checksum;
 
   const double ours_train_wall = hog_wall + quant_wall + boost_wall, ours_train_cpu = hog_cpu + quant_cpu + boost_cpu;

@@ -16,7 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TrainCmdOptions {
-  std::string daimler, sets = "1,2,3", out = "model.h5", config, test_sets;
+  std::string daimler, sets = "1,2,3", out = "model.h5", config, test_sets, bootstrap_frames;
+  int bootstrap_rounds = 1;
+  std::size_t bootstrap_max = 10000;
   int weak = -1, bins = -1, threads = 0, cv_boost_weak = -1;
   std::size_t max_per_class = 0;
   std::uint64_t seed = 1;
@@ -53,6 +55,10 @@ int run_train(const TrainCmdOptions& o) {
   req.cv_boost_weak = o.cv_boost_weak;
   req.mirror_positives = o.mirror;
   req.max_per_class = o.max_per_class;
+  req.bootstrap.frames_dir = o.bootstrap_frames;
+  if (o.bootstrap_rounds < 1) throw InputError("", "--bootstrap-rounds", "must be at least 1");
+  req.bootstrap.rounds = o.bootstrap_rounds;
+  req.bootstrap.max_negatives = o.bootstrap_max;
   const TrainReport r = run_training(req);
   save_model(r.model, o.out);
   for (const std::string& set : req.test_sets) {
@@ -75,6 +81,9 @@ int run_train(const TrainCmdOptions& o) {
             << " bins, training error " << r.model.metrics.at("train_error") << ")\n"
             << "time: load " << r.load_seconds << " s, HOG " << r.hog_seconds << " s, quantise " << r.quantise_seconds
             << " s, boosting " << r.boost_seconds << " s (" << req.threads << " threads)\n";
+  for (std::size_t k = 0; k < r.mined_negatives.size(); ++k)
+    std::cout << "bootstrap round " << k + 1 << ": " << r.mined_negatives[k] << " hard negatives added\n";
+  if (!r.mined_negatives.empty()) std::cout << "bootstrapping took " << r.bootstrap_seconds << " s\n";
   if (!req.test_sets.empty()) std::cout << "\n" << format_compare_table(r);
   return 0;
 }
@@ -98,6 +107,10 @@ CommandRegistrar reg{
       sub.add_option("--test-sets", o->test_sets, "Evaluate on these sets after training (default with --compare: T1)");
       sub.add_flag("--mirror", o->mirror, "Add left-right mirrored pedestrians");
       sub.add_option("--max-per-class", o->max_per_class, "Use at most N crops per set and class (0: all)");
+      sub.add_option("--bootstrap-frames", o->bootstrap_frames,
+                     "Pedestrian-free full frames (e.g. ../shared/data/daimler-frames): retrain with mined hard negatives");
+      sub.add_option("--bootstrap-rounds", o->bootstrap_rounds, "Bootstrapping retrainings")->capture_default_str();
+      sub.add_option("--bootstrap-max", o->bootstrap_max, "Hard negatives added per round")->capture_default_str();
       sub.add_flag("--json", o->json, "Print one JSON object");
       return [o] { return run_train(*o); };
     }};
