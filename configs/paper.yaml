@@ -26,6 +26,7 @@ laser:
   leg_radius_m: 0.06    # leg cross-section used to draw the templates (our choice)
   gap_min_depth_m: 0.1  # Eq. 1 fills a beam only if both sides are nearer by this (our reading, noise margin)
   sample_bin_m: 0.01    # templates sampled per distance in 1 cm bins (A depends on U, Eq. 7)
+  per_beam_score: true  # L of Eq. 5 divided by the 2A+1 beams: as printed it grows with nearness (our choice)
   # The seven stances of ref. [5] (Fig. 6) as we read them: legs as
   # [lateral_m (+left), depth_m behind the nearest leg's front].
   templates:

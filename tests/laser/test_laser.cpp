@@ -53,6 +53,7 @@ TEST_CASE("Eq. 1-2: beams between two legs get the legs' range, all others keep 
 
 TEST_CASE("Each leg template is the best match for a leg pair drawn in its own stance") {
   LaserOptions opt;
+  opt.per_beam_score = false;  // Eq. 5 as printed
   REQUIRE(opt.templates.size() == 7);
   const double U = 2.0;
   const int beams = 181;
@@ -103,6 +104,12 @@ TEST_CASE("Each leg template is the best match for a leg pair drawn in its own s
   p.beam = beams / 2;
   p.range_m = U;
   CHECK(m.score(wall, p).L < 0.5 * 2 * A * opt.t_max_mm);
+  // per_beam_score divides Eq. 5 by the window's 2A + 1 beams.
+  LaserOptions per = opt;
+  per.per_beam_score = true;
+  const LegTemplateMatcher mp(per, kInc, 10.0);
+  CHECK(mp.score(wall, p).L == doctest::Approx(m.score(wall, p).L / (2 * A + 1)));
+  CHECK(mp.score(wall, p).S == doctest::Approx(m.score(wall, p).S));
 }
 
 TEST_CASE("Laser options read from YAML and reject bad values") {

@@ -66,12 +66,13 @@ TEST_CASE("PCA fusion zeroes a negative coefficient and reduces to fewer cues wi
   CHECK(two.coeff[0] * two.coeff[0] + two.coeff[2] * two.coeff[2] == doctest::Approx(1.0));
 }
 
-TEST_CASE("Neighbourhood sums within d_a and unavailable values") {
+TEST_CASE("Neighbourhood averages within d_a and unavailable values") {
   // Points 0 and 1 are 30 mm apart (summed together), point 2 and 3 far.
   const std::vector<Eigen::Vector2d> xy = {{0, 0}, {0.03, 0}, {1, 0}, {2, 0}};
   const std::vector<std::array<double, 3>> raw = {{1, NAN, 0}, {3, NAN, 0}, {0, NAN, 0}, {0, NAN, 0}};
   const auto r = fuse(xy, raw, CueSet::parse("L+H"), 0.05);
-  // Ls = (4, 4, 0, 0): mean 2, sd 2 -> VL = (1, 1, -1, -1); H unavailable
+  // Ls = (2, 2, 0, 0) (points 0 and 1 average to 2): mean 1, sd 1 -> VL =
+  // (1, 1, -1, -1); H unavailable
   // everywhere is constant and standardises to 0.
   CHECK(r.VL[0] == doctest::Approx(1.0));
   CHECK(r.VL[1] == doctest::Approx(1.0));

@@ -20,13 +20,14 @@ std::vector<LegTemplate> LaserOptions::default_templates() {
 }
 
 LaserOptions LaserOptions::from_yaml(const ConfigReader& c) {
-  c.allow_only({"leg_gap_m", "t_max_mm", "leg_radius_m", "gap_min_depth_m", "sample_bin_m", "templates"});
+  c.allow_only({"leg_gap_m", "t_max_mm", "leg_radius_m", "gap_min_depth_m", "sample_bin_m", "per_beam_score", "templates"});
   LaserOptions o;
   c.get("leg_gap_m", o.leg_gap_m);
   c.get("t_max_mm", o.t_max_mm);
   c.get("leg_radius_m", o.leg_radius_m);
   c.get("gap_min_depth_m", o.gap_min_depth_m);
   c.get("sample_bin_m", o.sample_bin_m);
+  c.get("per_beam_score", o.per_beam_score);
   if (c.has("templates")) {
     const YAML::Node n = c.node()["templates"];
     if (!n.IsSequence() || n.size() == 0) c.fail("templates", "expected a non-empty list of templates");

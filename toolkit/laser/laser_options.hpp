@@ -37,6 +37,12 @@ struct LaserOptions {
   double gap_min_depth_m = 0.1;
   // Templates are sampled per distance in bins of this width (m).
   double sample_bin_m = 0.01;
+  // Eq. 5 as printed, L = 2 A T_max - S, grows with A and so with nearness:
+  // a wall beside the robot outscores a person a metre further on. With
+  // per_beam_score, L is divided by 2A + 1 (the window's beams), the mean
+  // per-beam agreement, comparable across distances (our choice; false = the
+  // printed form).
+  bool per_beam_score = true;
   std::vector<LegTemplate> templates = default_templates();
 
   static std::vector<LegTemplate> default_templates();

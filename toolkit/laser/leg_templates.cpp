@@ -92,6 +92,7 @@ LegScore LegTemplateMatcher::score(const LaserScan& scan, const RepresentativePo
     }
   }
   s.L = 2.0 * A * tmax - s.S;
+  if (opt_.per_beam_score) s.L /= double(2 * A + 1);
   return s;
 }
 

@@ -13,7 +13,7 @@
 namespace tagalong::laser {
 
 struct LegScore {
-  double L = 0;               // 2 A T_max - S (mm), Eq. 5
+  double L = 0;               // 2 A T_max - S (mm), Eq. 5; divided by 2A+1 with per_beam_score
   double S = 0;               // best template's sum of |differences| (mm), Eq. 6
   int A = 0;                  // half-width in beams, Eq. 7
   int best_template = -1;     // index into LaserOptions::templates

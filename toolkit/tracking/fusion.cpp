@@ -33,12 +33,18 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
     for (std::size_t i = 0; i < n; ++i)
       X(Eigen::Index(i), a) = std::isfinite(raw[i][std::size_t(c)]) ? raw[i][std::size_t(c)] : lo;
   }
-  // Eq. 10-12: sums over the neighbourhood within d_a.
+  // Eq. 10-12: averages over the a_i points within d_a.
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(Eigen::Index(n), m);
   const double d2 = d_a_m * d_a_m;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
+    int a_i = 0;
     for (std::size_t j = 0; j < n; ++j)
-      if ((xy[i] - xy[j]).squaredNorm() <= d2) S.row(Eigen::Index(i)) += X.row(Eigen::Index(j));
+      if ((xy[i] - xy[j]).squaredNorm() <= d2) {
+        S.row(Eigen::Index(i)) += X.row(Eigen::Index(j));
+        ++a_i;
+      }
+    S.row(Eigen::Index(i)) /= double(a_i);
+  }
   // Eq. 13-15: standardise.
   Eigen::MatrixXd Z(Eigen::Index(n), m);
   for (int a = 0; a < m; ++a) {

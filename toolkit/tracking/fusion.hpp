@@ -18,8 +18,10 @@ struct FusionResult {
 
 // raw[i] = (L, H, C) at point i (values of cues not in `cues` are ignored; a
 // NaN marks a cue unavailable at that point, e.g. outside the camera view, and
-// takes the lowest available value of that cue in the frame). Eq. 10-12 sum
-// each cue over the points within d_a_m (the point itself included); Eq.
+// takes the lowest available value of that cue in the frame). Eq. 10-12 over
+// the a_i points within d_a_m (the point itself included): the paper calls
+// them averaged values and a_i the number of points, so we divide the sum by
+// a_i (a plain sum would favour wherever points are dense, e.g. near walls); Eq.
 // 13-15 standardise by the mean and standard deviation over the points (the
 // paper writes "variance"; dividing by it would not standardise, so we use the
 // deviation; population statistics, 1/n); Eq. 16 is the covariance of the
