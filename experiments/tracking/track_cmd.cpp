@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "experiments/tracking/plots.hpp"
 #include "experiments/tracking/track_run.hpp"
-#include "io/log_hdf5.hpp"
+#include "io/log_reader.hpp"
 
 namespace tagalong {
 namespace {
@@ -50,7 +50,7 @@ int run_track(const TrackCmd& c) {
     if (c.init.size() != 2) throw InputError("", "--init", "expects two numbers: x_m y_m");
     opt.init_base_m = Eigen::Vector2d(c.init[0], c.init[1]);
   }
-  const Log log = io::read_log_hdf5(c.log);
+  const Log log = io::read_log(c.log);
   fs::create_directories(c.out);
   std::vector<std::size_t> figs = c.figure_frames;
   if (figs.empty() && c.figures > 0 && log.scans.size() > 1)
@@ -109,7 +109,7 @@ int run_track(const TrackCmd& c) {
 CommandRegistrar reg{"track", "Run the three-cue person tracker over a log (CSV per frame and point, figures)",
                      [](CLI::App& sub) {
                        auto c = std::make_shared<TrackCmd>();
-                       sub.add_option("log", c->log, "HDF5 log (tagalong simulate / convert)")->required();
+                       sub.add_option("log", c->log, "Log (HDF5 from tagalong simulate / convert, or any format tagalong reads)")->required();
                        sub.add_option("--config", c->config, "YAML config (default: the paper's parameters)");
                        sub.add_option("--out", c->out, "Output folder")->capture_default_str();
                        sub.add_option("--model", c->model,
