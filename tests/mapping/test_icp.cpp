@@ -1,0 +1,128 @@
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "experiments/mapping/made_scene.hpp"
+#include "mapping/pcl_icp.hpp"
+#include "mapping/plicp.hpp"
+
+using namespace tagalong;
+using namespace tagalong::mapping;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+double rot_err_deg(const Pose2& a, const Pose2& b) { return std::abs(wrap_angle(a.theta_rad - b.theta_rad)) / kDeg; }
+double trans_err_m(const Pose2& a, const Pose2& b) { return (a.translation() - b.translation()).norm(); }
+
+struct Pair {
+  ScanPoints ref, cur;
+};
+Pair make_pair(const scene::MadeScene& s, const Pose2& ref_pose, const Pose2& cur_pose, std::uint64_t seed,
+               int blank_from = -1, int blank_to = -1) {
+  Rng rng(seed);
+  scene::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  LaserScan a = scene::cast_scan(s, ref_pose, spec, &rng);
+  LaserScan b = scene::cast_scan(s, cur_pose, spec, &rng);
+  for (int i = blank_from; i >= 0 && i < blank_to; ++i) b.ranges_m[i] = NAN;  // partial overlap
+  b.sanitize();
+  return {prepare_scan(a), prepare_scan(b)};
+}
+}  // namespace
+
+TEST_CASE("PLICP recovers a known rigid motion from a poor seed, with noise and partial overlap") {
+  const auto s = scene::office_scene();
+  const Pose2 ref_pose(0.0, 0.0, 0.0);
+  const Pose2 truth(0.8, 0.3, 15 * kDeg);  // motion ref -> cur
+  const Pair p = make_pair(s, ref_pose, ref_pose * truth, 7, 250, 330);
+  const Pose2 seed(truth.x_m + 0.25, truth.y_m - 0.2, truth.theta_rad + 6 * kDeg);
+  const PlIcpResult r = match_plicp(p.ref, p.cur, seed);
+  REQUIRE(r.ok);
+  CHECK(r.converged);
+  CHECK_FALSE(r.degenerate);
+  CHECK(trans_err_m(r.motion, truth) < 0.02);
+  CHECK(rot_err_deg(r.motion, truth) < 0.2);
+  CHECK(r.inlier_fraction > 0.6);  // 80 of 361 beams blanked, some walls unseen by the reference
+  CHECK(r.residual_m < 0.02);
+  // The seed itself is far off: the matcher did the work.
+  CHECK(trans_err_m(seed, truth) > 0.3);
+}
+
+TEST_CASE("PLICP converges across a keyframe gap of 1 m and 20 deg with no odometry") {
+  const auto s = scene::office_scene();
+  const Pose2 ref_pose(-1.0, 0.5, -0.3);
+  const Pose2 truth(1.0, 0.1, 20 * kDeg);
+  const Pair p = make_pair(s, ref_pose, ref_pose * truth, 11);
+  const PlIcpResult r = match_plicp(p.ref, p.cur, Pose2());
+  REQUIRE(r.ok);
+  CHECK(trans_err_m(r.motion, truth) < 0.03);
+  CHECK(rot_err_deg(r.motion, truth) < 0.3);
+}
+
+TEST_CASE("PLICP flags the along-corridor direction as degenerate and keeps odometry there") {
+  const auto s = scene::corridor_scene(80.0, 3.0);
+  const Pose2 truth(0.5, 0.1, 3 * kDeg);
+  const Pair p = make_pair(s, Pose2(0, -0.2, 0), Pose2(0, -0.2, 0) * truth, 3);
+  const Pose2 seed(0.3, 0.0, 0.0);  // odometry: 0.2 m short along the corridor
+  const PlIcpResult r = match_plicp(p.ref, p.cur, seed);
+  REQUIRE(r.ok);
+  CHECK(r.degenerate);
+  // The weak direction is (nearly) pure x translation.
+  CHECK(std::abs(r.degenerate_direction.x()) > 0.95);
+  CHECK(r.information_eigenvalues(0) < 0.02 * r.information_eigenvalues(2));
+  // Across the corridor and in heading the scans are matched...
+  CHECK(std::abs(r.motion.y_m - truth.y_m) < 0.02);
+  CHECK(rot_err_deg(r.motion, truth) < 0.3);
+  // ...along it the result stays at the odometry seed.
+  CHECK(std::abs(r.motion.x_m - seed.x_m) < 0.03);
+  // A well-featured room is not flagged.
+  const auto o = scene::office_scene();
+  const Pair q = make_pair(o, Pose2(), Pose2(0.3, 0, 0.05), 5);
+  const PlIcpResult ro = match_plicp(q.ref, q.cur, Pose2(0.25, 0.0, 0.0));
+  REQUIRE(ro.ok);
+  CHECK_FALSE(ro.degenerate);
+}
+
+TEST_CASE("PLICP reports failure on zero overlap and all-invalid scans and returns the seed") {
+  scene::MadeScene a, b;
+  a.add_room(0, 0, 4, 3);
+  b.add_room(0, 0, 4, 3);
+  const Pose2 seed(0.2, 0.0, 0.0);
+  Rng rng(1);
+  scene::ScanSpec spec;
+  const ScanPoints ref = prepare_scan(scene::cast_scan(a, Pose2(1, 1.5, 0), spec, &rng));
+  // The current scan sees only walls 10-14 m ahead, where the reference
+  // (inside a 4 x 3 m room) has nothing.
+  scene::MadeScene far;
+  far.add_room(50, 50, 54, 53);
+  scene::ScanSpec far_spec;
+  far_spec.range_max_m = 20;
+  const ScanPoints cur = prepare_scan(scene::cast_scan(far, Pose2(40, 51.5, 0), far_spec, &rng));
+  const PlIcpResult r = match_plicp(ref, cur, seed);
+  CHECK_FALSE(r.ok);
+  CHECK_FALSE(r.failure.empty());
+  CHECK(r.motion.x_m == seed.x_m);
+
+  LaserScan bad = scene::cast_scan(a, Pose2(1, 1.5, 0), spec, &rng);
+  for (auto& x : bad.ranges_m) x = NAN;
+  bad.sanitize();
+  const PlIcpResult r2 = match_plicp(ref, prepare_scan(bad), seed);
+  CHECK_FALSE(r2.ok);
+  CHECK(r2.motion.theta_rad == seed.theta_rad);
+}
+
+TEST_CASE("PCL ICP baseline with 2-D estimation recovers a small known motion") {
+  PclIcpOptions popt;
+  if (!popt.available()) {
+    MESSAGE("SKIPPED: built without PCL");
+    return;
+  }
+  const auto s = scene::office_scene();
+  const Pose2 truth(0.3, -0.1, 4 * kDeg);
+  const Pair p = make_pair(s, Pose2(), truth, 9);
+  const PclIcpResult r = match_pcl_icp(p.ref, p.cur, Pose2(0.25, -0.05, 3 * kDeg), popt);
+  REQUIRE(r.ok);
+  CHECK(trans_err_m(r.motion, truth) < 0.05);
+  CHECK(rot_err_deg(r.motion, truth) < 1.0);  // point-to-point on 1 cm noise: biased, but close
+}

@@ -1,0 +1,219 @@
+#include "mapping/plicp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include <Eigen/Eigenvalues>
+
+namespace tagalong::mapping {
+namespace {
+
+struct Pair {
+  int cur = 0, ref = 0;
+  double dist2 = 0;   // point-to-point, for gating and trimming
+  double resid = 0;   // signed point-to-line
+};
+
+// Exact nearest reference point to y (reference base frame) within `gate`,
+// searched outward from y's beam in the reference's angular order. A point on
+// a ray at angle offset D from y's bearing is at least r*sin(D) away (r when
+// D >= 90 deg), so each direction stops once that bound passes the best so far.
+int nearest_in_angular_order(const ScanPoints& ref, const Pose2& mount_inv, const Eigen::Vector2d& y,
+                             double gate, double& best_d2) {
+  const Eigen::Vector2d ys = mount_inv * y;
+  const double rq = ys.norm();
+  const double aq = std::atan2(ys.y(), ys.x());
+  const double inc = ref.angle_increment_rad;
+  const int nb = ref.beams;
+  int j0 = int(std::lround((aq - ref.angle_min_rad) / inc));
+  j0 = std::clamp(j0, 0, nb - 1);
+  best_d2 = gate * gate;
+  int best = -1;
+  for (int dir : {1, -1}) {
+    for (int j = (dir > 0 ? j0 : j0 - 1); j >= 0 && j < nb; j += dir) {
+      const double d = std::abs(wrap_angle(ref.angle_min_rad + inc * j - aq));
+      const double bound = d < M_PI / 2 ? rq * std::sin(d) : rq;
+      if (bound * bound > best_d2) break;
+      const int k = ref.point_of_beam[j];
+      if (k < 0) continue;
+      const double d2 = (ref.pts[k] - y).squaredNorm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = k;
+      }
+    }
+  }
+  return best;
+}
+
+PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& seed, const PlIcpOptions& opt) {
+  PlIcpResult res;
+  Pose2 T = seed;
+  const Pose2 mount_inv = ref.mount.inverse();
+  std::vector<Pair> pairs;
+  pairs.reserve(cur.size());
+  std::vector<double> absres;
+  double gate = opt.max_corr_dist_start_m;
+  Eigen::Matrix3d H_last = Eigen::Matrix3d::Zero();
+  double L_last = 1.0;
+  bool degenerate = false;
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    res.iterations = it + 1;
+    pairs.clear();
+    const double c = std::cos(T.theta_rad), s = std::sin(T.theta_rad);
+    for (std::size_t i = 0; i < cur.size(); ++i) {
+      const Eigen::Vector2d& q = cur.pts[i];
+      const Eigen::Vector2d y(T.x_m + c * q.x() - s * q.y(), T.y_m + s * q.x() + c * q.y());
+      double d2 = 0;
+      const int k = nearest_in_angular_order(ref, mount_inv, y, gate, d2);
+      if (k < 0 || !ref.has_normal[k]) continue;
+      pairs.push_back({int(i), k, d2, ref.normal[k].dot(y - ref.pts[k])});
+    }
+    if (int(pairs.size()) < opt.min_correspondences) {
+      res.failure = "too few correspondences (" + std::to_string(pairs.size()) + ")";
+      res.correspondences = int(pairs.size());
+      res.motion = T;
+      return res;
+    }
+    // Trim the worst pairs by point distance.
+    const std::size_t keep = std::max<std::size_t>(
+        std::size_t(opt.min_correspondences), std::size_t(std::ceil(pairs.size() * (1.0 - opt.trim_fraction))));
+    if (keep < pairs.size()) {
+      std::nth_element(pairs.begin(), pairs.begin() + keep, pairs.end(),
+                       [](const Pair& a, const Pair& b) { return a.dist2 < b.dist2; });
+      pairs.resize(keep);
+    }
+    absres.resize(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) absres[k] = std::abs(pairs[k].resid);
+    std::nth_element(absres.begin(), absres.begin() + absres.size() / 2, absres.end());
+    const double scale = std::max(opt.cauchy_min_m, 1.5 * absres[absres.size() / 2]);
+    const double inv_s2 = 1.0 / (scale * scale);
+
+    // Rotation is scaled by the RMS point distance so that the eigenvalues of
+    // the information matrix compare metres with metres.
+    double r2 = 0;
+    for (const auto& p : pairs) {
+      const Eigen::Vector2d& q = cur.pts[p.cur];
+      r2 += q.squaredNorm();
+    }
+    const double L = std::max(0.1, std::sqrt(r2 / pairs.size()));
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    double sw = 0, swr2 = 0;
+    for (const auto& p : pairs) {
+      const Eigen::Vector2d& q = cur.pts[p.cur];
+      const Eigen::Vector2d y(T.x_m + c * q.x() - s * q.y(), T.y_m + s * q.x() + c * q.y());
+      const Eigen::Vector2d& n = ref.normal[p.ref];
+      const Eigen::Vector3d J(n.x(), n.y(), (n.y() * y.x() - n.x() * y.y()) / L);
+      const double w = 1.0 / (1.0 + p.resid * p.resid * inv_s2);
+      H.noalias() += w * J * J.transpose();
+      g.noalias() += w * p.resid * J;
+      sw += w;
+      swr2 += w * p.resid * p.resid;
+    }
+    H_last = H;
+    L_last = L;
+    // Solve in the eigenbasis; directions the scans cannot see stay put (at the
+    // seed: odometry).
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(H);
+    const Eigen::Vector3d lam = es.eigenvalues();
+    const double lmax = lam(2);
+    if (!(lmax > 0)) {
+      res.failure = "singular information matrix";
+      res.motion = T;
+      return res;
+    }
+    // While the gate is still wide the pairs are partly wrong and a direction
+    // may look weak only for now: damp it (Levenberg) instead of freezing it,
+    // or the pose could stay stuck where the features that constrain it are
+    // outside the final gate.
+    const bool at_final_gate = gate <= opt.max_corr_dist_end_m + 1e-12;
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero();
+    degenerate = false;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d v = es.eigenvectors().col(k);
+      if (lam(k) < opt.degenerate_ratio * lmax) {
+        degenerate = true;
+        if (at_final_gate) continue;
+      }
+      delta -= v * (v.dot(g) / (lam(k) + (at_final_gate ? 0.0 : 1e-3 * lmax)));
+    }
+    const double dth = delta(2) / L;
+    T = Pose2(delta(0), delta(1), dth) * T;
+    res.residual_m = std::sqrt(swr2 / std::max(sw, 1e-12));
+    gate = std::max(opt.max_corr_dist_end_m, gate * opt.gate_shrink);
+    if (at_final_gate && delta.head<2>().norm() < opt.converge_trans_m && std::abs(dth) < opt.converge_rot_rad) {
+      res.converged = true;
+      break;
+    }
+  }
+  res.motion = T;
+  // Final report at the final gate and pose.
+  int inl = 0;
+  double sr2 = 0;
+  const double c = std::cos(T.theta_rad), s = std::sin(T.theta_rad);
+  for (std::size_t i = 0; i < cur.size(); ++i) {
+    const Eigen::Vector2d& q = cur.pts[i];
+    const Eigen::Vector2d y(T.x_m + c * q.x() - s * q.y(), T.y_m + s * q.x() + c * q.y());
+    double d2 = 0;
+    const int k = nearest_in_angular_order(ref, mount_inv, y, opt.max_corr_dist_end_m, d2);
+    if (k < 0) continue;
+    ++inl;
+    const double r = ref.has_normal[k] ? ref.normal[k].dot(y - ref.pts[k]) : std::sqrt(d2);
+    sr2 += r * r;
+  }
+  res.correspondences = inl;
+  res.inlier_fraction = cur.size() ? double(inl) / double(cur.size()) : 0.0;
+  if (inl > 0) res.residual_m = std::sqrt(sr2 / inl);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(H_last);
+  res.information_eigenvalues = es.eigenvalues();
+  res.degenerate = degenerate;
+  if (degenerate) res.degenerate_direction = es.eigenvectors().col(0);
+  (void)L_last;
+  if (inl < opt.min_correspondences || res.inlier_fraction < opt.min_inlier_fraction) {
+    res.failure = "little overlap (inlier fraction " + std::to_string(res.inlier_fraction) + ")";
+    return res;
+  }
+  res.ok = true;
+  return res;
+}
+
+bool better(const PlIcpResult& a, const PlIcpResult& b) {
+  if (a.ok != b.ok) return a.ok;
+  if (std::abs(a.inlier_fraction - b.inlier_fraction) > 0.02) return a.inlier_fraction > b.inlier_fraction;
+  return a.residual_m < b.residual_m;
+}
+
+}  // namespace
+
+PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, const Pose2& seed,
+                        const PlIcpOptions& opt) {
+  const int min_pts = std::max(3, opt.min_correspondences);
+  if (int(reference.size()) < min_pts || int(current.size()) < min_pts || reference.beams == 0 ||
+      !(std::abs(reference.angle_increment_rad) > 0)) {
+    PlIcpResult r;
+    r.motion = seed;
+    r.failure = "too few valid beams (reference " + std::to_string(reference.size()) + ", current " +
+                std::to_string(current.size()) + ")";
+    return r;
+  }
+  PlIcpResult best = run_once(reference, current, seed, opt);
+  best.hypotheses_tried = 1;
+  int iters = best.iterations, tried = 1;
+  if (!best.ok || best.inlier_fraction < opt.good_inlier_fraction) {
+    for (int k = 1; k <= opt.hypothesis_rot_count; ++k)
+      for (int sgn : {1, -1}) {
+        const double off = sgn * k * opt.hypothesis_rot_step_deg * M_PI / 180.0;
+        PlIcpResult r = run_once(reference, current, Pose2(seed.x_m, seed.y_m, wrap_angle(seed.theta_rad + off)), opt);
+        iters += r.iterations;
+        ++tried;
+        if (better(r, best)) best = r;
+      }
+  }
+  best.iterations = iters;
+  best.hypotheses_tried = tried;
+  if (!best.ok) best.motion = seed;
+  return best;
+}
+
+}  // namespace tagalong::mapping

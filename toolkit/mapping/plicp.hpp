@@ -1,0 +1,63 @@
+#pragma once
+// 2-D point-to-line ICP for laser scans, in the spirit of Censi's PLICP.
+// Hand-written rather than PCL because PCL has no 2-D point-to-line
+// registration that searches correspondences in the laser's angular order;
+// its point-to-plane estimator solves 6 DoF and is singular on planar scans,
+// and its kd-tree set-up alone costs more than our whole match.
+//
+// Matching the current scan C against the reference R finds the pose of C's
+// base frame in R's base frame (the motion R -> C), starting from a seed (the
+// odometry increment). Each iteration: project C's points into R's angular
+// order and take the exact nearest reference point (outward search with a
+// lower bound, no tree), gate and trim the worst pairs, weight the
+// point-to-line residuals robustly (Cauchy), take one Gauss-Newton 3-DoF step.
+// The 3x3 information matrix is checked for directions it cannot see (a long
+// featureless corridor): the step leaves those at the seed, i.e. odometry.
+#include <string>
+#include <Eigen/Core>
+
+#include "core/pose2.hpp"
+#include "mapping/scan_points.hpp"
+
+namespace tagalong::mapping {
+
+struct PlIcpOptions {
+  int max_iterations = 40;
+  double max_corr_dist_start_m = 1.0;  // correspondence gate at the first iteration...
+  double max_corr_dist_end_m = 0.25;   // ...shrinking geometrically to this
+  double gate_shrink = 0.75;           // per-iteration factor of the gate
+  double trim_fraction = 0.1;          // worst share of gated pairs dropped
+  double cauchy_min_m = 0.01;          // floor of the robust scale (scaled to 1.5 x median residual)
+  double converge_trans_m = 1e-4;      // step below both: converged
+  double converge_rot_rad = 1e-5;
+  int min_correspondences = 20;
+  double min_inlier_fraction = 0.3;    // below: the match failed (no overlap)
+  double good_inlier_fraction = 0.6;   // below: try the other seed hypotheses
+  // Rotations added to the seed when the first try is poor (multiple
+  // hypotheses for keyframes ~20 deg apart with a poor odometry prior).
+  double hypothesis_rot_step_deg = 10.0;
+  int hypothesis_rot_count = 2;        // each side: +-10, +-20 deg
+  // A direction of the information matrix (rotation scaled by the mean point
+  // distance) with eigenvalue below this share of the largest is degenerate.
+  double degenerate_ratio = 0.02;
+};
+
+struct PlIcpResult {
+  Pose2 motion;            // pose of the current base in the reference base frame
+  bool ok = false;         // matched with enough overlap; otherwise use the seed
+  bool converged = false;  // the last step fell below the convergence bounds
+  bool degenerate = false; // some direction left at the seed
+  int iterations = 0;
+  int hypotheses_tried = 0;
+  double residual_m = 0;       // RMS point-to-line distance of the inliers
+  double inlier_fraction = 0;  // inliers at the final gate / valid current points
+  int correspondences = 0;
+  Eigen::Vector3d information_eigenvalues = Eigen::Vector3d::Zero();  // ascending, (m, m, rad*L) scaled
+  Eigen::Vector3d degenerate_direction = Eigen::Vector3d::Zero();     // (x, y, theta*L), unit
+  std::string failure;     // why not ok
+};
+
+PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, const Pose2& seed,
+                        const PlIcpOptions& opt = {});
+
+}  // namespace tagalong::mapping
