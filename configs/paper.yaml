@@ -29,7 +29,53 @@ laser:
 tracking: {}
 
 # --- mapping: ICP, occupancy grid, moving-object removal (section 4) ---
-mapping: {}
+mapping:
+  # The paper (section 4) names ICP [13] and subtraction of range data [14]
+  # but gives no parameters: every value below is our choice.
+  odometry_jump_m: 3.0        # an odometry step beyond this is a jump, not motion
+  odometry_jump_deg: 90.0
+  max_correction_m: 1.0       # ICP moving this far from odometry is a wrong lock
+  max_correction_deg: 30.0
+  points:
+    max_range_m: 30.0         # farther returns are too sparse to match
+    normal_half_window: 3     # line fit over 7 neighbouring beams
+    normal_max_gap_m: 0.3
+    normal_max_flatness: 0.2
+  icp:                        # point-to-line ICP in the spirit of Censi's PLICP
+    max_iterations: 60
+    max_corr_dist_start_m: 1.0  # keyframes ~1 m / 20 deg apart: start wide...
+    max_corr_dist_end_m: 0.25   # ...and shrink
+    gate_shrink: 0.75         # narrowed each time the pose settles (coarse to fine)
+    settle_trans_m: 0.01
+    settle_rot_rad: 0.002
+    trim_fraction: 0.1
+    cauchy_min_m: 0.01
+    cauchy_gate_share: 0.25   # robust scale >= this share of the gate (annealing)
+    converge_trans_m: 1.0e-4
+    converge_rot_rad: 1.0e-5
+    min_correspondences: 20
+    min_inlier_fraction: 0.3
+    good_inlier_fraction: 0.6
+    hypothesis_rot_step_deg: 10.0
+    hypothesis_rot_count: 2
+    degenerate_ratio: 0.02    # corridor test: eigenvalue share of the largest
+  pcl_icp:                    # baseline: PCL point-to-point ICP, 2-D estimation
+    max_iterations: 50
+    max_corr_dist_m: 0.5
+    transformation_epsilon: 1.0e-8
+    fitness_epsilon: 1.0e-6
+  grid:
+    resolution_m: 0.05        # the issue's default
+    log_odds_hit: 0.85
+    log_odds_free: -0.4
+    log_odds_min: -2.0
+    log_odds_max: 3.5
+    occupied_above: 0.5
+    free_below: -0.3
+    max_map_range_m: 20.0
+    see_through_margin_m: 0.25
+    min_see_through: 3        # scans seeing through a once-hit cell: a moving object
+    margin_m: 2.0
 
 # --- planning: Laplace potential (section 5) ---
 planning: {}

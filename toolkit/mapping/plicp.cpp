@@ -55,7 +55,6 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
   std::vector<double> absres;
   double gate = opt.max_corr_dist_start_m;
   Eigen::Matrix3d H_last = Eigen::Matrix3d::Zero();
-  double L_last = 1.0;
   bool degenerate = false;
   for (int it = 0; it < opt.max_iterations; ++it) {
     res.iterations = it + 1;
@@ -86,7 +85,11 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
     absres.resize(pairs.size());
     for (std::size_t k = 0; k < pairs.size(); ++k) absres[k] = std::abs(pairs[k].resid);
     std::nth_element(absres.begin(), absres.begin() + absres.size() / 2, absres.end());
-    const double scale = std::max(opt.cauchy_min_m, 1.5 * absres[absres.size() / 2]);
+    // The robust scale follows the residuals but not below a share of the
+    // gate: while the gate is wide, a feature still far from its place keeps
+    // enough weight to pull the pose there (annealing, not a local minimum).
+    const double scale =
+        std::max({opt.cauchy_min_m, 1.5 * absres[absres.size() / 2], opt.cauchy_gate_share * gate});
     const double inv_s2 = 1.0 / (scale * scale);
 
     // Rotation is scaled by the RMS point distance so that the eigenvalues of
@@ -97,7 +100,10 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
       r2 += q.squaredNorm();
     }
     const double L = std::max(0.1, std::sqrt(r2 / pairs.size()));
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    // H: robustly weighted normal equations for the step. Hg: the same
+    // without weights, the geometry alone, which decides degeneracy (a wrong
+    // but informative feature is down-weighted, yet it is not a corridor).
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero(), Hg = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     double sw = 0, swr2 = 0;
     for (const auto& p : pairs) {
@@ -106,42 +112,48 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
       const Eigen::Vector2d& n = ref.normal[p.ref];
       const Eigen::Vector3d J(n.x(), n.y(), (n.y() * y.x() - n.x() * y.y()) / L);
       const double w = 1.0 / (1.0 + p.resid * p.resid * inv_s2);
-      H.noalias() += w * J * J.transpose();
+      const Eigen::Matrix3d JJ = J * J.transpose();
+      Hg += JJ;
+      H += w * JJ;
       g.noalias() += w * p.resid * J;
       sw += w;
       swr2 += w * p.resid * p.resid;
     }
-    H_last = H;
-    L_last = L;
-    // Solve in the eigenbasis; directions the scans cannot see stay put (at the
-    // seed: odometry).
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(H);
+    H_last = Hg;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hg);
     const Eigen::Vector3d lam = es.eigenvalues();
     const double lmax = lam(2);
-    if (!(lmax > 0)) {
+    if (!(lmax > 0) || !H.allFinite()) {
       res.failure = "singular information matrix";
       res.motion = T;
       return res;
     }
-    // While the gate is still wide the pairs are partly wrong and a direction
-    // may look weak only for now: damp it (Levenberg) instead of freezing it,
-    // or the pose could stay stuck where the features that constrain it are
-    // outside the final gate.
+    // Solve in the subspace the scans can see; directions they cannot see
+    // stay put (at the seed: odometry). While the gate is still wide the
+    // pairs are partly wrong and a direction may look weak only for now:
+    // there it is damped (Levenberg) rather than frozen, or the pose could
+    // stick where the features that would fix it lie outside the final gate.
     const bool at_final_gate = gate <= opt.max_corr_dist_end_m + 1e-12;
-    Eigen::Vector3d delta = Eigen::Vector3d::Zero();
+    Eigen::Matrix<double, 3, Eigen::Dynamic> B(3, 3);
+    int m = 0;
     degenerate = false;
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d v = es.eigenvectors().col(k);
       if (lam(k) < opt.degenerate_ratio * lmax) {
         degenerate = true;
         if (at_final_gate) continue;
       }
-      delta -= v * (v.dot(g) / (lam(k) + (at_final_gate ? 0.0 : 1e-3 * lmax)));
+      B.col(m++) = es.eigenvectors().col(k);
     }
+    B.conservativeResize(3, m);
+    Eigen::MatrixXd Hb = B.transpose() * H * B;
+    if (!at_final_gate) Hb.diagonal().array() += 1e-3 * H.trace();
+    const Eigen::Vector3d delta = B * Hb.ldlt().solve(-(B.transpose() * g));
     const double dth = delta(2) / L;
     T = Pose2(delta(0), delta(1), dth) * T;
     res.residual_m = std::sqrt(swr2 / std::max(sw, 1e-12));
-    gate = std::max(opt.max_corr_dist_end_m, gate * opt.gate_shrink);
+    // Coarse to fine: the gate narrows once the pose has settled at this one.
+    if (delta.head<2>().norm() < opt.settle_trans_m && std::abs(dth) < opt.settle_rot_rad)
+      gate = std::max(opt.max_corr_dist_end_m, gate * opt.gate_shrink);
     if (at_final_gate && delta.head<2>().norm() < opt.converge_trans_m && std::abs(dth) < opt.converge_rot_rad) {
       res.converged = true;
       break;
@@ -169,7 +181,6 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
   res.information_eigenvalues = es.eigenvalues();
   res.degenerate = degenerate;
   if (degenerate) res.degenerate_direction = es.eigenvectors().col(0);
-  (void)L_last;
   if (inl < opt.min_correspondences || res.inlier_fraction < opt.min_inlier_fraction) {
     res.failure = "little overlap (inlier fraction " + std::to_string(res.inlier_fraction) + ")";
     return res;

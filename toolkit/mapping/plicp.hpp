@@ -22,12 +22,15 @@
 namespace tagalong::mapping {
 
 struct PlIcpOptions {
-  int max_iterations = 40;
+  int max_iterations = 60;
   double max_corr_dist_start_m = 1.0;  // correspondence gate at the first iteration...
   double max_corr_dist_end_m = 0.25;   // ...shrinking geometrically to this
-  double gate_shrink = 0.75;           // per-iteration factor of the gate
+  double gate_shrink = 0.75;           // factor of the gate each time the pose settles
+  double settle_trans_m = 0.01;        // step below both: settled at this gate
+  double settle_rot_rad = 0.002;
   double trim_fraction = 0.1;          // worst share of gated pairs dropped
   double cauchy_min_m = 0.01;          // floor of the robust scale (scaled to 1.5 x median residual)
+  double cauchy_gate_share = 0.25;     // ...and not below this share of the current gate
   double converge_trans_m = 1e-4;      // step below both: converged
   double converge_rot_rad = 1e-5;
   int min_correspondences = 20;

@@ -1,0 +1,131 @@
+#include <cmath>
+#include <set>
+
+#include <doctest/doctest.h>
+
+#include "experiments/mapping/made_scene.hpp"
+#include "mapping/log_odds_map.hpp"
+
+using namespace tagalong;
+using namespace tagalong::mapping;
+
+namespace {
+LaserScan one_beam(float range_m, float range_max_m = 4.0f) {
+  LaserScan s;
+  s.angle_min_rad = 0;
+  s.angle_increment_rad = 0.01f;
+  s.range_min_m = 0.05f;
+  s.range_max_m = range_max_m;
+  s.ranges_m = {range_m};
+  s.sanitize();
+  return s;
+}
+}  // namespace
+
+TEST_CASE("A hand-made beam clears the cells it crosses and marks the one it ends in") {
+  OccupancyOptions opt;  // 0.05 m cells
+  LogOddsMap m({0, 0}, {3, 2}, opt);
+  const Pose2 robot(0.125, 1.025, 0.0);  // centre of cell (2, 20), looking along +x
+  CHECK(m.integrate(one_beam(1.0f), robot) == 1);
+  const OccupancyGrid g = m.static_map();
+  CHECK(g.width == 60);
+  CHECK(g.height == 40);
+  // End point x = 1.125 lies in cell 22.
+  CHECK(g.at(22, 20) == Cell::Occupied);
+  for (int ix = 2; ix < 22; ++ix) CHECK(g.at(ix, 20) == Cell::Free);
+  CHECK(g.at(23, 20) == Cell::Unknown);
+  CHECK(g.at(10, 21) == Cell::Unknown);
+  CHECK(g.count(Cell::Occupied) == 1);
+  CHECK(g.count(Cell::Free) == 20);
+
+  // Invalid beams change nothing.
+  LogOddsMap m2({0, 0}, {3, 2}, opt);
+  for (float bad : {NAN, INFINITY, -1.0f, 0.01f}) CHECK(m2.integrate(one_beam(bad), robot) == 0);
+  CHECK(m2.static_map().count(Cell::Unknown) == std::size_t(60 * 40));
+
+  // A max-range beam clears its whole length and marks nothing.
+  LogOddsMap m3({0, 0}, {3, 2}, opt);
+  CHECK(m3.integrate(one_beam(4.0f, 2.0f), robot) == 1);
+  const OccupancyGrid g3 = m3.static_map();
+  CHECK(g3.count(Cell::Occupied) == 0);
+  for (int ix = 2; ix < 42; ++ix) CHECK(g3.at(ix, 20) == Cell::Free);  // 2 m from x = 0.125
+
+  // A cell hit many times and then seen through a few times is still
+  // occupied by log-odds but is a moving object, dropped from the static map;
+  // one more hit would make it static again.
+  LogOddsMap m4({0, 0}, {3, 2}, opt);
+  for (int k = 0; k < 8; ++k) m4.integrate(one_beam(1.0f), robot);
+  for (int k = 0; k < 2; ++k) m4.integrate(one_beam(2.0f), robot);
+  CHECK(m4.see_through(22, 20) == 2);
+  CHECK_FALSE(m4.moving(22, 20));
+  m4.integrate(one_beam(2.0f), robot);
+  CHECK(m4.see_through(22, 20) == 3);
+  CHECK(m4.moving(22, 20));
+  CHECK(m4.raw_map().at(22, 20) == Cell::Occupied);
+  CHECK(m4.static_map().at(22, 20) == Cell::Free);
+  CHECK(m4.static_map().at(42, 20) == Cell::Occupied);
+  m4.integrate(one_beam(1.0f), robot);
+  CHECK_FALSE(m4.moving(22, 20));
+}
+
+TEST_CASE("A person walking through a made room leaves no trace in the static map") {
+  scene::MadeScene room;
+  room.add_room(-5.02, -4.02, 5.02, 4.02);
+  room.add_box(-1.01, 2.51, 0.02, 3.02);
+  scene::ScanSpec spec;
+  spec.range_max_m = 12.0;
+  OccupancyOptions opt;
+  LogOddsMap with_people({-6, -5}, {6, 5}, opt);
+  LogOddsMap free_world({-6, -5}, {6, 5}, opt);
+  std::set<std::pair<int, int>> person_cells, wall_cells;
+  const int scans = 80;
+  const int gone = scans - 6;  // the person leaves shortly before the end
+  for (int k = 0; k < scans; ++k) {
+    // The robot creeps along x, looking ahead; the person crosses in front of
+    // it during the first half, standing still for a while on the way (as a
+    // followed person does), and leaves through the right-hand side.
+    const Pose2 robot(-3.0 + 0.05 * k, -0.5, 0.0);
+    scene::MadeScene s = room;
+    if (k < gone) {
+      const int kw = std::min(k, 10);  // walks in, then stands until it leaves
+      const Eigen::Vector2d p(1.5 + 0.03 * kw, -3.5 + 0.28 * kw);
+      s.people.push_back({p, 0.2});
+      const double r = 0.2;
+      for (double dx = -r; dx <= r; dx += 0.01)
+        for (double dy = -r; dy <= r; dy += 0.01)
+          if (dx * dx + dy * dy <= r * r) {
+            const auto c = with_people.cell_of(p + Eigen::Vector2d(dx, dy));
+            person_cells.insert({c.x(), c.y()});
+          }
+    }
+    with_people.integrate(scene::cast_scan(s, robot, spec), robot);
+    const LaserScan clean = scene::cast_scan(room, robot, spec);
+    free_world.integrate(clean, robot);
+    for (std::size_t i = 0; i < clean.size(); ++i)
+      if (clean.is_valid(i)) {
+        const auto c = with_people.cell_of(robot * clean.point(i));
+        wall_cells.insert({c.x(), c.y()});
+      }
+  }
+  const OccupancyGrid stat = with_people.static_map();
+  const OccupancyGrid raw = with_people.raw_map();
+  int person_static = 0, person_raw = 0;
+  for (const auto& c : person_cells) {
+    if (wall_cells.count(c)) continue;
+    person_static += stat.at(c.first, c.second) == Cell::Occupied;
+    person_raw += raw.at(c.first, c.second) == Cell::Occupied;
+  }
+  CHECK(person_static == 0);
+  // Without the removal the person would be there: the test can fail.
+  CHECK(person_raw > 5);
+  std::size_t walls_present = 0, walls_raw = 0;
+  for (const auto& c : wall_cells) {
+    walls_present += stat.at(c.first, c.second) == Cell::Occupied;
+    walls_raw += raw.at(c.first, c.second) == Cell::Occupied;
+  }
+  MESSAGE("wall cells " << wall_cells.size() << ", present " << walls_present << " (raw " << walls_raw << "); person cells occupied raw "
+                        << person_raw << ", static " << person_static << "; moving cells "
+                        << with_people.moving_cells());
+  REQUIRE(wall_cells.size() > 200);
+  CHECK(double(walls_present) >= 0.98 * double(wall_cells.size()));
+}

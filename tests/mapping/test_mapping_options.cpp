@@ -1,0 +1,59 @@
+#include <doctest/doctest.h>
+
+#include "core/config.hpp"
+#include "mapping/mapping_options.hpp"
+#include "test_support.hpp"
+
+using namespace tagalong;
+using namespace tagalong::mapping;
+
+TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unknown keys are rejected") {
+  const auto cfg = ConfigReader::load(std::string(TAGALONG_SOURCE_DIR) + "/configs/paper.yaml");
+  const MappingOptions o = MappingOptions::from_yaml(cfg.child("mapping"));
+  const MappingOptions d;
+  CHECK(o.grid.resolution_m == d.grid.resolution_m);
+  CHECK(o.grid.log_odds_hit == d.grid.log_odds_hit);
+  CHECK(o.grid.log_odds_free == d.grid.log_odds_free);
+  CHECK(o.grid.log_odds_min == d.grid.log_odds_min);
+  CHECK(o.grid.log_odds_max == d.grid.log_odds_max);
+  CHECK(o.grid.occupied_above == d.grid.occupied_above);
+  CHECK(o.grid.free_below == d.grid.free_below);
+  CHECK(o.grid.max_map_range_m == d.grid.max_map_range_m);
+  CHECK(o.grid.see_through_margin_m == d.grid.see_through_margin_m);
+  CHECK(o.grid.min_see_through == d.grid.min_see_through);
+  CHECK(o.grid.margin_m == d.grid.margin_m);
+  CHECK(o.icp.max_iterations == d.icp.max_iterations);
+  CHECK(o.icp.max_corr_dist_start_m == d.icp.max_corr_dist_start_m);
+  CHECK(o.icp.max_corr_dist_end_m == d.icp.max_corr_dist_end_m);
+  CHECK(o.icp.gate_shrink == d.icp.gate_shrink);
+  CHECK(o.icp.settle_trans_m == d.icp.settle_trans_m);
+  CHECK(o.icp.settle_rot_rad == d.icp.settle_rot_rad);
+  CHECK(o.icp.trim_fraction == d.icp.trim_fraction);
+  CHECK(o.icp.cauchy_min_m == d.icp.cauchy_min_m);
+  CHECK(o.icp.cauchy_gate_share == d.icp.cauchy_gate_share);
+  CHECK(o.icp.converge_trans_m == d.icp.converge_trans_m);
+  CHECK(o.icp.converge_rot_rad == d.icp.converge_rot_rad);
+  CHECK(o.icp.min_correspondences == d.icp.min_correspondences);
+  CHECK(o.icp.min_inlier_fraction == d.icp.min_inlier_fraction);
+  CHECK(o.icp.good_inlier_fraction == d.icp.good_inlier_fraction);
+  CHECK(o.icp.hypothesis_rot_step_deg == d.icp.hypothesis_rot_step_deg);
+  CHECK(o.icp.hypothesis_rot_count == d.icp.hypothesis_rot_count);
+  CHECK(o.icp.degenerate_ratio == d.icp.degenerate_ratio);
+  CHECK(o.pcl_icp.max_iterations == d.pcl_icp.max_iterations);
+  CHECK(o.pcl_icp.max_corr_dist_m == d.pcl_icp.max_corr_dist_m);
+  CHECK(o.pcl_icp.transformation_epsilon == d.pcl_icp.transformation_epsilon);
+  CHECK(o.pcl_icp.fitness_epsilon == d.pcl_icp.fitness_epsilon);
+  CHECK(o.points.max_range_m == d.points.max_range_m);
+  CHECK(o.points.normal_half_window == d.points.normal_half_window);
+  CHECK(o.points.normal_max_gap_m == d.points.normal_max_gap_m);
+  CHECK(o.points.normal_max_flatness == d.points.normal_max_flatness);
+  CHECK(o.odometry_jump_m == d.odometry_jump_m);
+  CHECK(o.odometry_jump_deg == d.odometry_jump_deg);
+  CHECK(o.max_correction_m == d.max_correction_m);
+  CHECK(o.max_correction_deg == d.max_correction_deg);
+
+  const ConfigReader bad(YAML::Load("{grid: {resolutoin_m: 0.1}}"), "x.yaml", "mapping");
+  CHECK_THROWS_AS(MappingOptions::from_yaml(bad), InputError);
+  const ConfigReader neg(YAML::Load("{grid: {resolution_m: -1}}"), "x.yaml", "mapping");
+  CHECK_THROWS_AS(MappingOptions::from_yaml(neg), InputError);
+}

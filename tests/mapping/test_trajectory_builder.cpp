@@ -1,0 +1,83 @@
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "experiments/mapping/made_scene.hpp"
+#include "mapping/trajectory_builder.hpp"
+
+using namespace tagalong;
+using namespace tagalong::mapping;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+// A loop through the office scene: true poses, scans, and odometry that
+// drifts (a gain error in heading and in distance).
+Log made_log(int n, std::uint64_t seed) {
+  const auto s = scene::office_scene();
+  Log log;
+  log.info.name = "made";
+  Rng rng(seed);
+  scene::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  Pose2 truth(-2.0, 0.0, 0.0), odo = truth;
+  for (int k = 0; k < n; ++k) {
+    if (k > 0) {
+      const Pose2 step(0.5, 0.0, 12 * kDeg * std::sin(0.3 * k));
+      truth = truth * step;
+      odo = odo * Pose2(step.x_m * 1.05, 0.01, step.theta_rad * 1.1 + 0.5 * kDeg);
+    }
+    log.reference_poses.push_back(truth);
+    log.scan_odometry.push_back(odo);
+    log.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+  }
+  return log;
+}
+
+double rot_err_deg(const Pose2& a, const Pose2& b) { return std::abs(wrap_angle(a.theta_rad - b.theta_rad)) / kDeg; }
+}  // namespace
+
+TEST_CASE("ICP corrects drifting odometry step by step on a made log") {
+  const Log log = made_log(12, 3);
+  const TrajectoryResult odo = build_trajectory(log, Matcher::Odometry);
+  const TrajectoryResult icp = build_trajectory(log, Matcher::PlIcp);
+  REQUIRE(icp.poses.size() == log.scans.size());
+  CHECK(icp.pairs == log.scans.size() - 1);
+  CHECK(icp.warnings.total() == 0);
+  double e_odo = 0, e_icp = 0;
+  for (std::size_t k = 1; k < log.scans.size(); ++k) {
+    const Pose2 ref = log.reference_poses[k - 1].between(log.reference_poses[k]);
+    e_odo += rot_err_deg(odo.increments[k], ref);
+    e_icp += rot_err_deg(icp.increments[k], ref);
+    CHECK((icp.increments[k].translation() - ref.translation()).norm() < 0.03);
+  }
+  CHECK(e_icp < e_odo / 5);
+  CHECK(icp.ms_per_pair() > 0);
+}
+
+TEST_CASE("Bad input is counted and the builder carries on with odometry") {
+  Log log = made_log(8, 5);
+  for (auto& r : log.scans[3].ranges_m) r = NAN;  // all beams invalid
+  log.scans[3].sanitize();
+  log.scan_odometry[6].x_m += 50.0;  // an odometry jump into scan 6 (and back out of it at 7)
+  const TrajectoryResult r = build_trajectory(log, Matcher::PlIcp);
+  CHECK(r.warnings.bad_scans == 2);  // pairs 2-3 and 3-4
+  CHECK(r.warnings.odometry_jumps == 2);
+  CHECK(r.poses.size() == log.scans.size());
+  for (const auto& p : r.poses) CHECK(std::isfinite(p.x_m));
+  CHECK_FALSE(r.messages.empty());
+  // The jump did not teleport the trajectory: ICP from zero motion found the step.
+  const Pose2 ref6 = log.reference_poses[5].between(log.reference_poses[6]);
+  CHECK((r.increments[6].translation() - ref6.translation()).norm() < 0.05);
+
+  Log no_odo = made_log(6, 7);
+  no_odo.scan_odometry.clear();
+  const TrajectoryResult r2 = build_trajectory(no_odo, Matcher::PlIcp);
+  CHECK(r2.warnings.no_odometry == 1);
+  const Pose2 ref2 = no_odo.reference_poses[1].between(no_odo.reference_poses[2]);
+  CHECK((r2.increments[2].translation() - ref2.translation()).norm() < 0.05);
+
+  Log empty;
+  CHECK(build_trajectory(empty, Matcher::PlIcp).poses.empty());
+  CHECK(build_trajectory(empty, Matcher::PclIcp).pairs == 0);
+}

@@ -1,0 +1,173 @@
+#include "mapping/log_odds_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace tagalong::mapping {
+
+LogOddsMap::LogOddsMap(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m, const OccupancyOptions& opt)
+    : opt_(opt), origin_m_(min_m) {
+  if (!(opt.resolution_m > 0) || !min_m.allFinite() || !max_m.allFinite())
+    throw InputError("", "mapping.resolution_m", "grid resolution and bounds must be finite and positive");
+  const Eigen::Vector2d ext = (max_m - min_m) / opt.resolution_m;
+  const double cells = std::max(1.0, std::ceil(ext.x())) * std::max(1.0, std::ceil(ext.y()));
+  if (cells > 4e8) throw RuntimeError("occupancy grid too large (" + std::to_string(cells) + " cells)");
+  width_ = std::max(1, int(std::ceil(ext.x())));
+  height_ = std::max(1, int(std::ceil(ext.y())));
+  cells_.assign(std::size_t(width_) * height_, CellState{});
+}
+
+LogOddsMap LogOddsMap::for_trajectory(const std::vector<Pose2>& poses, const OccupancyOptions& opt) {
+  Eigen::Vector2d lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  Eigen::Vector2d hi = -lo;
+  for (const auto& p : poses) {
+    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) continue;
+    lo = lo.cwiseMin(p.translation());
+    hi = hi.cwiseMax(p.translation());
+  }
+  if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
+  const double grow = opt.max_map_range_m + opt.margin_m;
+  // Snap the origin to whole cells so that maps of the same place line up.
+  Eigen::Vector2d mn = lo.array() - grow, mx = hi.array() + grow;
+  mn = (mn / opt.resolution_m).array().floor() * opt.resolution_m;
+  return LogOddsMap(mn, mx, opt);
+}
+
+Eigen::Vector2i LogOddsMap::cell_of(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d q = (p - origin_m_) / opt_.resolution_m;
+  return {int(std::floor(q.x())), int(std::floor(q.y()))};
+}
+
+// Walks the cells the segment from->to crosses (Amanatides & Woo) and clears
+// each but the end cell; cells left before `through_until` (a fraction of the
+// segment) count as seen through.
+void LogOddsMap::trace(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double through_until) {
+  const double res = opt_.resolution_m;
+  Eigen::Vector2i c = cell_of(from);
+  const Eigen::Vector2i end = cell_of(to);
+  const Eigen::Vector2d d = to - from;
+  const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dtx = d.x() != 0 ? res / std::abs(d.x()) : inf;
+  const double dty = d.y() != 0 ? res / std::abs(d.y()) : inf;
+  const Eigen::Vector2d cell_lo = origin_m_ + res * c.cast<double>();
+  double tx = d.x() != 0 ? ((sx > 0 ? cell_lo.x() + res - from.x() : from.x() - cell_lo.x()) / std::abs(d.x())) : inf;
+  double ty = d.y() != 0 ? ((sy > 0 ? cell_lo.y() + res - from.y() : from.y() - cell_lo.y()) / std::abs(d.y())) : inf;
+  const int max_steps = std::abs(end.x() - c.x()) + std::abs(end.y() - c.y()) + 2;
+  for (int step = 0; step < max_steps; ++step) {
+    if (c == end) break;
+    const double t_exit = std::min(tx, ty);
+    if (in_bounds(c.x(), c.y())) {
+      CellState& cs = cells_[idx(c.x(), c.y())];
+      if (cs.hit_scan != scan_id_ && cs.free_scan != scan_id_) {
+        cs.free_scan = scan_id_;
+        cs.l = std::max(float(opt_.log_odds_min), cs.l + float(opt_.log_odds_free));
+      }
+      if (cs.hits > 0 && t_exit < through_until && cs.through_scan != scan_id_ && cs.hit_scan != scan_id_) {
+        cs.through_scan = scan_id_;
+        if (cs.through < 65535) ++cs.through;
+      }
+    }
+    if (tx < ty) {
+      tx += dtx;
+      c.x() += sx;
+    } else {
+      ty += dty;
+      c.y() += sy;
+    }
+  }
+}
+
+std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose) {
+  const Pose2 sensor = robot_pose * scan.mount;
+  if (!std::isfinite(sensor.x_m) || !std::isfinite(sensor.y_m) || !std::isfinite(sensor.theta_rad)) return 0;
+  const Eigen::Vector2d o = sensor.translation();
+  const double reach = opt_.max_map_range_m;
+  const bool have_valid = scan.valid.size() == scan.size();
+  std::size_t used = 0;
+  // Hits first, so that a cell hit by one beam of this scan is not also
+  // cleared by a neighbouring beam of the same scan.
+  std::vector<std::pair<Eigen::Vector2d, double>> clear_only, with_hit;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const float r = scan.ranges_m[i];
+    if (!std::isfinite(r) || r < 0.0f) continue;  // no information
+    const bool max_range = scan.range_max_m > 0 && r >= scan.range_max_m;
+    if (!max_range && ((have_valid && !scan.is_valid(i)) || r < scan.range_min_m)) continue;
+    const double a = sensor.theta_rad + scan.angle_rad(i);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    if (max_range || r > reach) {
+      const double len = std::min<double>(max_range ? scan.range_max_m : r, reach);
+      clear_only.push_back({o + len * dir, 1.0});  // nothing ends there: all seen through
+    } else {
+      with_hit.push_back({o + double(r) * dir, 1.0 - opt_.see_through_margin_m / std::max<double>(r, 1e-3)});
+    }
+    ++used;
+  }
+  for (const auto& h : with_hit) {
+    const Eigen::Vector2i c = cell_of(h.first);
+    if (!in_bounds(c.x(), c.y())) continue;
+    CellState& cs = cells_[idx(c.x(), c.y())];
+    if (cs.hit_scan == scan_id_) continue;
+    cs.hit_scan = scan_id_;
+    cs.l = std::min(float(opt_.log_odds_max), cs.l + float(opt_.log_odds_hit));
+    if (cs.hits < 65535) ++cs.hits;
+    cs.through = 0;
+  }
+  for (const auto& h : with_hit) trace(o, h.first, h.second);
+  // A max-range beam proves the space free along its whole length, and beyond
+  // it: its cells count as seen through.
+  for (const auto& h : clear_only) {
+    trace(o, h.first, h.second);
+    const Eigen::Vector2i c = cell_of(h.first);
+    if (in_bounds(c.x(), c.y())) {
+      CellState& cs = cells_[idx(c.x(), c.y())];
+      if (cs.hit_scan != scan_id_ && cs.free_scan != scan_id_) {
+        cs.free_scan = scan_id_;
+        cs.l = std::max(float(opt_.log_odds_min), cs.l + float(opt_.log_odds_free));
+      }
+    }
+  }
+  ++scan_id_;
+  return used;
+}
+
+bool LogOddsMap::moving(int ix, int iy) const {
+  const CellState& cs = cells_[idx(ix, iy)];
+  return cs.hits > 0 && cs.through >= opt_.min_see_through;
+}
+
+std::size_t LogOddsMap::moving_cells() const {
+  std::size_t n = 0;
+  for (int iy = 0; iy < height_; ++iy)
+    for (int ix = 0; ix < width_; ++ix) n += moving(ix, iy) ? 1 : 0;
+  return n;
+}
+
+OccupancyGrid LogOddsMap::empty_grid() const {
+  OccupancyGrid g(width_, height_, opt_.resolution_m, Cell::Unknown);
+  g.origin_m = origin_m_;
+  return g;
+}
+
+OccupancyGrid LogOddsMap::raw_map() const {
+  OccupancyGrid g = empty_grid();
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    const float l = cells_[k].l;
+    if (l > opt_.occupied_above) g.cells[k] = Cell::Occupied;
+    else if (l < opt_.free_below) g.cells[k] = Cell::Free;
+  }
+  return g;
+}
+
+OccupancyGrid LogOddsMap::static_map() const {
+  OccupancyGrid g = raw_map();
+  for (int iy = 0; iy < height_; ++iy)
+    for (int ix = 0; ix < width_; ++ix)
+      if (moving(ix, iy)) g.at(ix, iy) = Cell::Free;
+  return g;
+}
+
+}  // namespace tagalong::mapping

@@ -1,0 +1,80 @@
+#pragma once
+// Log-odds occupancy grid built from scans at known poses, with moving-object
+// removal by subtraction of range data taken at different times (the paper's
+// ref. [14]): a cell seen occupied at one time and seen through later (a beam
+// passed it and ended well beyond) was a moving object - a person - and is
+// dropped from the static map.
+#include <cstdint>
+#include <vector>
+#include <Eigen/Core>
+
+#include "core/laser_scan.hpp"
+#include "core/occupancy_grid.hpp"
+#include "core/pose2.hpp"
+
+namespace tagalong::mapping {
+
+struct OccupancyOptions {
+  double resolution_m = 0.05;      // the default; the paper gives none
+  double log_odds_hit = 0.85;      // ~ p = 0.7 per hit
+  double log_odds_free = -0.4;     // ~ p = 0.4 per pass
+  double log_odds_min = -2.0, log_odds_max = 3.5;  // clamps keep the map able to change
+  double occupied_above = 0.5;     // static map: log-odds above -> occupied
+  double free_below = -0.3;        // ... below -> free, between -> unknown
+  double max_map_range_m = 20.0;   // longer beams clear to here and mark nothing
+  // Moving objects: a pass counts as "seen through" only when the beam ends
+  // at least this far beyond the cell (so grazing beams at walls do not).
+  double see_through_margin_m = 0.25;
+  // Scans that saw through a cell since it was last hit: at least this many
+  // and the cell held a moving object. A wall is hit again before pose noise
+  // lets this many grazing beams through it.
+  int min_see_through = 3;
+  double margin_m = 2.0;           // grid bounds: trajectory box grown by max range + this
+};
+
+class LogOddsMap {
+ public:
+  // A grid covering [min_m, max_m].
+  LogOddsMap(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m, const OccupancyOptions& opt = {});
+  // Bounds covering every pose plus the beam reach.
+  static LogOddsMap for_trajectory(const std::vector<Pose2>& poses, const OccupancyOptions& opt = {});
+
+  // Adds one scan taken with the robot base at `robot_pose` (the scan's mount
+  // places the sensor). Invalid beams are ignored; max-range beams clear
+  // without marking. Returns the number of beams used.
+  std::size_t integrate(const LaserScan& scan, const Pose2& robot_pose);
+
+  // Moving objects removed.
+  OccupancyGrid static_map() const;
+  // Plain log-odds thresholds, moving objects kept (for comparison).
+  OccupancyGrid raw_map() const;
+
+  bool in_bounds(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width_ && iy < height_; }
+  Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
+  float log_odds(int ix, int iy) const { return cells_[idx(ix, iy)].l; }
+  int hits(int ix, int iy) const { return cells_[idx(ix, iy)].hits; }
+  int see_through(int ix, int iy) const { return cells_[idx(ix, iy)].through; }  // since the last hit
+  bool moving(int ix, int iy) const;
+  std::size_t moving_cells() const;
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const OccupancyOptions& options() const { return opt_; }
+
+ private:
+  struct CellState {
+    float l = 0;
+    std::uint16_t hits = 0, through = 0;
+    std::int32_t hit_scan = -1, free_scan = -1, through_scan = -1;
+  };
+  std::size_t idx(int ix, int iy) const { return std::size_t(iy) * width_ + ix; }
+  void trace(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double through_until);
+  OccupancyGrid empty_grid() const;
+
+  OccupancyOptions opt_;
+  Eigen::Vector2d origin_m_;
+  int width_ = 0, height_ = 0;
+  std::vector<CellState> cells_;
+  std::int32_t scan_id_ = 0;
+};
+
+}  // namespace tagalong::mapping

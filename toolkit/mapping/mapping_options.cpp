@@ -1,0 +1,69 @@
+#include "mapping/mapping_options.hpp"
+
+namespace tagalong::mapping {
+
+MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
+  MappingOptions o;
+  c.allow_only({"points", "icp", "pcl_icp", "grid", "odometry_jump_m", "odometry_jump_deg", "max_correction_m",
+                "max_correction_deg"});
+  c.get("odometry_jump_m", o.odometry_jump_m);
+  c.get("odometry_jump_deg", o.odometry_jump_deg);
+  c.get("max_correction_m", o.max_correction_m);
+  c.get("max_correction_deg", o.max_correction_deg);
+  const ConfigReader p = c.child("points");
+  p.allow_only({"max_range_m", "normal_half_window", "normal_max_gap_m", "normal_max_flatness"});
+  p.get("max_range_m", o.points.max_range_m);
+  p.get("normal_half_window", o.points.normal_half_window);
+  p.get("normal_max_gap_m", o.points.normal_max_gap_m);
+  p.get("normal_max_flatness", o.points.normal_max_flatness);
+  const ConfigReader i = c.child("icp");
+  i.allow_only({"max_iterations", "max_corr_dist_start_m", "max_corr_dist_end_m", "gate_shrink", "settle_trans_m", "settle_rot_rad", "trim_fraction",
+                "cauchy_min_m", "cauchy_gate_share", "converge_trans_m", "converge_rot_rad", "min_correspondences",
+                "min_inlier_fraction", "good_inlier_fraction", "hypothesis_rot_step_deg", "hypothesis_rot_count",
+                "degenerate_ratio"});
+  i.get("max_iterations", o.icp.max_iterations);
+  i.get("max_corr_dist_start_m", o.icp.max_corr_dist_start_m);
+  i.get("max_corr_dist_end_m", o.icp.max_corr_dist_end_m);
+  i.get("gate_shrink", o.icp.gate_shrink);
+  i.get("settle_trans_m", o.icp.settle_trans_m);
+  i.get("settle_rot_rad", o.icp.settle_rot_rad);
+  i.get("trim_fraction", o.icp.trim_fraction);
+  i.get("cauchy_min_m", o.icp.cauchy_min_m);
+  i.get("cauchy_gate_share", o.icp.cauchy_gate_share);
+  i.get("converge_trans_m", o.icp.converge_trans_m);
+  i.get("converge_rot_rad", o.icp.converge_rot_rad);
+  i.get("min_correspondences", o.icp.min_correspondences);
+  i.get("min_inlier_fraction", o.icp.min_inlier_fraction);
+  i.get("good_inlier_fraction", o.icp.good_inlier_fraction);
+  i.get("hypothesis_rot_step_deg", o.icp.hypothesis_rot_step_deg);
+  i.get("hypothesis_rot_count", o.icp.hypothesis_rot_count);
+  i.get("degenerate_ratio", o.icp.degenerate_ratio);
+  if (!(o.icp.gate_shrink > 0 && o.icp.gate_shrink <= 1)) i.fail("gate_shrink", "must be in (0, 1]");
+  if (!(o.icp.trim_fraction >= 0 && o.icp.trim_fraction < 1)) i.fail("trim_fraction", "must be in [0, 1)");
+  if (o.icp.max_iterations < 1) i.fail("max_iterations", "must be at least 1");
+  const ConfigReader b = c.child("pcl_icp");
+  b.allow_only({"max_iterations", "max_corr_dist_m", "transformation_epsilon", "fitness_epsilon"});
+  b.get("max_iterations", o.pcl_icp.max_iterations);
+  b.get("max_corr_dist_m", o.pcl_icp.max_corr_dist_m);
+  b.get("transformation_epsilon", o.pcl_icp.transformation_epsilon);
+  b.get("fitness_epsilon", o.pcl_icp.fitness_epsilon);
+  const ConfigReader g = c.child("grid");
+  g.allow_only({"resolution_m", "log_odds_hit", "log_odds_free", "log_odds_min", "log_odds_max", "occupied_above",
+                "free_below", "max_map_range_m", "see_through_margin_m", "min_see_through",
+                "margin_m"});
+  g.get("resolution_m", o.grid.resolution_m);
+  g.get("log_odds_hit", o.grid.log_odds_hit);
+  g.get("log_odds_free", o.grid.log_odds_free);
+  g.get("log_odds_min", o.grid.log_odds_min);
+  g.get("log_odds_max", o.grid.log_odds_max);
+  g.get("occupied_above", o.grid.occupied_above);
+  g.get("free_below", o.grid.free_below);
+  g.get("max_map_range_m", o.grid.max_map_range_m);
+  g.get("see_through_margin_m", o.grid.see_through_margin_m);
+  g.get("min_see_through", o.grid.min_see_through);
+  g.get("margin_m", o.grid.margin_m);
+  if (!(o.grid.resolution_m > 0)) g.fail("resolution_m", "must be positive");
+  return o;
+}
+
+}  // namespace tagalong::mapping

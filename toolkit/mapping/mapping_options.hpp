@@ -1,0 +1,30 @@
+#pragma once
+// All mapping parameters, read from the `mapping` section of a config
+// (configs/paper.yaml). Defaults equal that file.
+#include "core/config.hpp"
+#include "mapping/log_odds_map.hpp"
+#include "mapping/pcl_icp.hpp"
+#include "mapping/plicp.hpp"
+#include "mapping/scan_points.hpp"
+
+namespace tagalong::mapping {
+
+struct MappingOptions {
+  ScanPointsOptions points;
+  PlIcpOptions icp;
+  PclIcpOptions pcl_icp;
+  OccupancyOptions grid;
+  // An odometry increment beyond either bound between two scans is a jump
+  // (wrap-around, reset, bad record): warned and not trusted as a seed.
+  double odometry_jump_m = 3.0;
+  double odometry_jump_deg = 90.0;
+  // ICP results that differ from the odometry increment by more than this are
+  // rejected (the match locked onto the wrong structure): odometry is kept.
+  double max_correction_m = 1.0;
+  double max_correction_deg = 30.0;
+
+  // `section` is the `mapping` section (ConfigReader::child("mapping")).
+  static MappingOptions from_yaml(const ConfigReader& section);
+};
+
+}  // namespace tagalong::mapping

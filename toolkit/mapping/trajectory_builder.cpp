@@ -1,0 +1,126 @@
+#include "mapping/trajectory_builder.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace tagalong::mapping {
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+constexpr std::size_t kMaxMessages = 20;
+
+void note(std::vector<std::string>& messages, const std::string& m) {
+  if (messages.size() < kMaxMessages) messages.push_back(m);
+}
+bool finite(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.theta_rad); }
+}  // namespace
+
+const char* matcher_name(Matcher m) {
+  switch (m) {
+    case Matcher::Odometry: return "odometry";
+    case Matcher::PlIcp: return "icp";
+    case Matcher::PclIcp: return "pcl_icp";
+  }
+  return "?";
+}
+
+std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt, TrajectoryWarnings& w,
+                                       std::vector<std::string>& messages, std::vector<std::uint8_t>* trusted) {
+  const std::size_t n = log.scans.size();
+  std::vector<Pose2> inc(n, Pose2());
+  if (trusted) trusted->assign(n, 0);
+  if (log.scan_odometry.size() != n) {
+    if (n > 1) {
+      w.no_odometry = 1;
+      note(messages, "log has no odometry per scan: every step seeded with zero motion");
+    }
+    return inc;
+  }
+  for (std::size_t k = 1; k < n; ++k) {
+    const Pose2& a = log.scan_odometry[k - 1];
+    const Pose2& b = log.scan_odometry[k];
+    Pose2 u = finite(a) && finite(b) ? a.between(b) : Pose2(NAN, 0, 0);
+    if (!finite(u) || u.translation().norm() > opt.odometry_jump_m ||
+        std::abs(u.theta_rad) > opt.odometry_jump_deg * kDeg) {
+      ++w.odometry_jumps;
+      note(messages, "scan " + std::to_string(k) + ": odometry jump (" + std::to_string(u.translation().norm()) +
+                         " m), step seeded with zero motion");
+      u = Pose2();
+    } else if (trusted) {
+      (*trusted)[k] = 1;
+    }
+    inc[k] = u;
+  }
+  return inc;
+}
+
+TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt) {
+  TrajectoryResult res;
+  res.matcher = matcher;
+  const std::size_t n = log.scans.size();
+  std::vector<std::uint8_t> trusted;
+  const std::vector<Pose2> odo = odometry_increments(log, opt, res.warnings, res.messages, &trusted);
+  res.increments = odo;
+  res.poses.assign(n, Pose2());
+  if (n == 0) return res;
+  if (log.scan_odometry.size() == n && finite(log.scan_odometry[0])) res.poses[0] = log.scan_odometry[0];
+  using clock = std::chrono::steady_clock;
+  if (matcher != Matcher::Odometry && n > 1) {
+    ScanPoints prev;
+    double ms = 0;
+    long iters = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto t0 = clock::now();
+      ScanPoints cur = prepare_scan(log.scans[k], opt.points);
+      if (k > 0) {
+        Pose2 u = odo[k];
+        bool ok = false;
+        const bool enough = int(cur.size()) >= opt.icp.min_correspondences &&
+                            int(prev.size()) >= opt.icp.min_correspondences;
+        if (!enough) {
+          ++res.warnings.bad_scans;
+          note(res.messages, "scan " + std::to_string(k) + ": too few valid beams (" + std::to_string(cur.size()) +
+                                 "), step on odometry");
+        } else if (matcher == Matcher::PlIcp) {
+          const PlIcpResult r = match_plicp(prev, cur, odo[k], opt.icp);
+          iters += r.iterations;
+          if (r.ok) {
+            u = r.motion;
+            ok = true;
+            if (r.degenerate) ++res.warnings.degenerate;
+          } else {
+            note(res.messages, "scan " + std::to_string(k) + ": ICP failed (" + r.failure + "), step on odometry");
+          }
+        } else {
+          const PclIcpResult r = match_pcl_icp(prev, cur, odo[k], opt.pcl_icp);
+          if (r.ok) {
+            u = r.motion;
+            ok = true;
+          } else {
+            note(res.messages, "scan " + std::to_string(k) + ": PCL ICP did not converge, step on odometry");
+          }
+        }
+        ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+        ++res.pairs;
+        if (ok) {
+          const Pose2 corr = odo[k].between(u);
+          // Without trusted odometry there is nothing to bound the match by.
+          if (!finite(u) || (trusted[k] && (corr.translation().norm() > opt.max_correction_m ||
+                                            std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg))) {
+            note(res.messages, "scan " + std::to_string(k) + ": match too far from odometry, step on odometry");
+            u = odo[k];
+            ok = false;
+          }
+        }
+        if (!ok && enough) ++res.warnings.match_failed;
+        res.increments[k] = u;
+      }
+      prev = std::move(cur);
+    }
+    res.match_ms = ms;
+    res.iterations_mean = res.pairs ? double(iters) / double(res.pairs) : 0.0;
+  }
+  for (std::size_t k = 1; k < n; ++k) res.poses[k] = res.poses[k - 1] * res.increments[k];
+  return res;
+}
+
+}  // namespace tagalong::mapping

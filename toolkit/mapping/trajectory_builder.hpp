@@ -1,0 +1,47 @@
+#pragma once
+// The outward-way trajectory: dead reckoning corrected scan by scan by ICP
+// against the previous scan. Bad input (a scan with too few valid beams, no
+// overlap, an odometry jump, no odometry at all) is counted and warned, and
+// the builder carries on with odometry alone for that step.
+#include <string>
+#include <vector>
+
+#include "core/log.hpp"
+#include "mapping/mapping_options.hpp"
+
+namespace tagalong::mapping {
+
+enum class Matcher { Odometry, PlIcp, PclIcp };
+const char* matcher_name(Matcher m);  // "odometry", "icp", "pcl_icp"
+
+struct TrajectoryWarnings {
+  std::size_t no_odometry = 0;   // 1 when the log has none (every step seeded with zero motion)
+  std::size_t odometry_jumps = 0;
+  std::size_t bad_scans = 0;     // too few valid beams to match
+  std::size_t match_failed = 0;  // little or no overlap, or a correction beyond the bounds
+  std::size_t degenerate = 0;    // some direction left at odometry (corridor)
+  std::size_t total() const { return no_odometry + odometry_jumps + bad_scans + match_failed; }
+};
+
+struct TrajectoryResult {
+  Matcher matcher = Matcher::Odometry;
+  std::vector<Pose2> poses;       // robot pose per scan, first at the origin... or the first odometry pose
+  std::vector<Pose2> increments;  // per scan k >= 1: motion k-1 -> k (size = poses.size())
+  std::size_t pairs = 0;          // scan pairs matched
+  double match_ms = 0;            // total time of scan preparation + matching
+  double iterations_mean = 0;     // PLICP only
+  TrajectoryWarnings warnings;
+  std::vector<std::string> messages;  // first few warnings in words
+  double ms_per_pair() const { return pairs ? match_ms / double(pairs) : 0.0; }
+};
+
+// The odometry increment k-1 -> k from the log (zero motion when none or a
+// jump; `trusted[k]` says which).
+std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt, TrajectoryWarnings& w,
+                                       std::vector<std::string>& messages, std::vector<std::uint8_t>* trusted = nullptr);
+
+// Poses start at the log's first odometry pose (else the origin) so that the
+// trajectory lies in the odometry frame.
+TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt = {});
+
+}  // namespace tagalong::mapping
