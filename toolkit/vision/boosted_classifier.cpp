@@ -31,7 +31,7 @@ double BoostedModel::score_window(const HogLevel& level, int gx, int gy) const {
 
 std::vector<float> BoostedModel::score_all_windows(const HogLevel& level) const {
   const cv::Size n = level.window_positions();
-  std::vector<float> out(std::size_t(n.area()));
+  std::vector<float> out(static_cast<std::size_t>(n.area()));
   std::vector<std::size_t> ofs(static_cast<std::size_t>(weak_count()));
   for (int t = 0; t < weak_count(); ++t) ofs[std::size_t(t)] = level.dimension_offset(feature[t]);
   for (int gy = 0; gy < n.height; ++gy)

@@ -249,7 +249,7 @@ void HogLevel::descriptor(int gx, int gy, float* out) const {
 }
 
 std::vector<float> HogLevel::descriptor(int gx, int gy) const {
-  std::vector<float> out(std::size_t(p_.descriptor_size()));
+  std::vector<float> out(static_cast<std::size_t>(p_.descriptor_size()));
   descriptor(gx, gy, out.data());
   return out;
 }
