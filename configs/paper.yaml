@@ -113,6 +113,7 @@ mapping:
     occupied_above: 0.5
     free_below: -0.3
     max_map_range_m: 20.0
+    max_range_clear_m: 10.0   # no-return beams clear this far, never prove see-through
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
     margin_m: 2.0

@@ -19,6 +19,7 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.grid.occupied_above == d.grid.occupied_above);
   CHECK(o.grid.free_below == d.grid.free_below);
   CHECK(o.grid.max_map_range_m == d.grid.max_map_range_m);
+  CHECK(o.grid.max_range_clear_m == d.grid.max_range_clear_m);
   CHECK(o.grid.see_through_margin_m == d.grid.see_through_margin_m);
   CHECK(o.grid.min_see_through == d.grid.min_see_through);
   CHECK(o.grid.margin_m == d.grid.margin_m);

@@ -99,8 +99,11 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
     const double a = sensor.theta_rad + scan.angle_rad(i);
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
     if (max_range || r > reach) {
-      const double len = std::min<double>(max_range ? scan.range_max_m : r, reach);
-      clear_only.push_back({o + len * dir, 1.0});  // nothing ends there: all seen through
+      // A beam without a return clears (up to a shorter reach: such beams
+      // also come from glass, black surfaces and misses) but is no proof
+      // that a cell was seen through, so it never removes a moving object.
+      const double len = std::min<double>(max_range ? scan.range_max_m : r, max_range ? opt_.max_range_clear_m : reach);
+      clear_only.push_back({o + len * dir, 0.0});
     } else {
       with_hit.push_back({o + double(r) * dir, 1.0 - opt_.see_through_margin_m / std::max<double>(r, 1e-3)});
     }
@@ -117,8 +120,6 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
     cs.through = 0;
   }
   for (const auto& h : with_hit) trace(o, h.first, h.second);
-  // A max-range beam proves the space free along its whole length, and beyond
-  // it: its cells count as seen through.
   for (const auto& h : clear_only) {
     trace(o, h.first, h.second);
     const Eigen::Vector2i c = cell_of(h.first);

@@ -22,6 +22,7 @@ struct OccupancyOptions {
   double occupied_above = 0.5;     // static map: log-odds above -> occupied
   double free_below = -0.3;        // ... below -> free, between -> unknown
   double max_map_range_m = 20.0;   // longer beams clear to here and mark nothing
+  double max_range_clear_m = 10.0; // beams with no return (at range_max) clear this far
   // Moving objects: a pass counts as "seen through" only when the beam ends
   // at least this far beyond the cell (so grazing beams at walls do not).
   double see_through_margin_m = 0.25;

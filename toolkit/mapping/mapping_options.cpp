@@ -49,7 +49,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   b.get("fitness_epsilon", o.pcl_icp.fitness_epsilon);
   const ConfigReader g = c.child("grid");
   g.allow_only({"resolution_m", "log_odds_hit", "log_odds_free", "log_odds_min", "log_odds_max", "occupied_above",
-                "free_below", "max_map_range_m", "see_through_margin_m", "min_see_through",
+                "free_below", "max_map_range_m", "max_range_clear_m", "see_through_margin_m", "min_see_through",
                 "margin_m"});
   g.get("resolution_m", o.grid.resolution_m);
   g.get("log_odds_hit", o.grid.log_odds_hit);
@@ -59,6 +59,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   g.get("occupied_above", o.grid.occupied_above);
   g.get("free_below", o.grid.free_below);
   g.get("max_map_range_m", o.grid.max_map_range_m);
+  g.get("max_range_clear_m", o.grid.max_range_clear_m);
   g.get("see_through_margin_m", o.grid.see_through_margin_m);
   g.get("min_see_through", o.grid.min_see_through);
   g.get("margin_m", o.grid.margin_m);

@@ -1,12 +1,20 @@
 #include "mapping/trajectory_builder.hpp"
 
-#include <chrono>
 #include <cmath>
+#include <ctime>
 
 namespace tagalong::mapping {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr std::size_t kMaxMessages = 20;
+
+// CPU time of this thread in ms: on a machine shared with other jobs the
+// wall clock measures the neighbours; "per pair on one core" is CPU time.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 void note(std::vector<std::string>& messages, const std::string& m) {
   if (messages.size() < kMaxMessages) messages.push_back(m);
@@ -63,13 +71,12 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
   res.poses.assign(n, Pose2());
   if (n == 0) return res;
   if (log.scan_odometry.size() == n && finite(log.scan_odometry[0])) res.poses[0] = log.scan_odometry[0];
-  using clock = std::chrono::steady_clock;
   if (matcher != Matcher::Odometry && n > 1) {
     ScanPoints prev;
     double ms = 0;
     long iters = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const auto t0 = clock::now();
+      const double t0 = thread_cpu_ms();
       ScanPoints cur = prepare_scan(log.scans[k], opt.points);
       if (k > 0) {
         Pose2 u = odo[k];
@@ -99,7 +106,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             note(res.messages, "scan " + std::to_string(k) + ": PCL ICP did not converge, step on odometry");
           }
         }
-        ms += std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+        ms += thread_cpu_ms() - t0;
         ++res.pairs;
         if (ok) {
           const Pose2 corr = odo[k].between(u);

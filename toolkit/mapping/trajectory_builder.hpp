@@ -28,7 +28,7 @@ struct TrajectoryResult {
   std::vector<Pose2> poses;       // robot pose per scan, first at the origin... or the first odometry pose
   std::vector<Pose2> increments;  // per scan k >= 1: motion k-1 -> k (size = poses.size())
   std::size_t pairs = 0;          // scan pairs matched
-  double match_ms = 0;            // total time of scan preparation + matching
+  double match_ms = 0;            // total CPU time (this thread) of scan preparation + matching
   double iterations_mean = 0;     // PLICP only
   TrajectoryWarnings warnings;
   std::vector<std::string> messages;  // first few warnings in words

@@ -1,0 +1,96 @@
+// `tagalong map-eval LOG... [--json]`: relative and absolute pose errors of
+// dead reckoning, our ICP and PCL's ICP against the logs' reference poses,
+// with time per scan pair, all in one run (the mapping benchmark).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "core/command.hpp"
+#include "core/error.hpp"
+#include "experiments/mapping/map_eval.hpp"
+#include "experiments/mapping/mapping_config.hpp"
+#include "io/log_reader.hpp"
+
+namespace tagalong {
+namespace {
+
+struct MapEvalOptions {
+  std::vector<std::string> logs;
+  bool json = false;
+  std::string config;
+  std::size_t max_scans = 0;
+  bool no_pcl = false;
+};
+
+int run_map_eval(const MapEvalOptions& o) {
+  const mapping::MappingOptions opt = load_mapping_options(o.config);
+  std::vector<mapping::Matcher> matchers{mapping::Matcher::Odometry, mapping::Matcher::PlIcp};
+  if (!o.no_pcl && opt.pcl_icp.available()) matchers.push_back(mapping::Matcher::PclIcp);
+  nlohmann::json j;
+  j["logs"] = nlohmann::json::array();
+  int failed = 0, done = 0;
+  for (const auto& path : o.logs) {
+    eval::LogEval le;
+    try {
+      io::LogReadOptions ro;
+      ro.max_scans = o.max_scans;
+      const Log log = io::read_log(path, ro);
+      std::cerr << "[map-eval] " << log.info.name << ": " << log.scans.size() << " scans\n";
+      le = eval::evaluate_log(log, opt, matchers);
+    } catch (const std::exception& e) {
+      ++failed;
+      std::cerr << "map-eval: " << path << ": " << e.what() << " (skipped)\n";
+      continue;
+    }
+    ++done;
+    nlohmann::json jl;
+    jl["log"] = le.log;
+    jl["scans"] = le.scans;
+    jl["methods"] = nlohmann::json::array();
+    if (!o.json) {
+      std::printf("\n%s (%zu scans)\n", le.log.c_str(), le.scans);
+      std::printf("%-9s | %-27s | %-27s | %7s | %6s | %8s | %s\n", "method", "RPE1 trans m mean/rms",
+                  "RPE1 rot deg mean/rms", "RPE10 m", "ATE m", "gross %", "ms/pair  warnings");
+    }
+    for (const auto& m : le.methods) {
+      jl["methods"].push_back({{"name", m.name},
+                               {"rpe1_trans_m", m.rpe1.trans_mean_m},
+                               {"rpe1_rot_deg", m.rpe1.rot_mean_deg},
+                               {"rpe10_trans_m", m.rpe10.trans_mean_m},
+                               {"rpe10_rot_deg", m.rpe10.rot_mean_deg},
+                               {"ate_m", m.ate_m},
+                               {"gross_fraction", m.rpe1.gross_fraction},
+                               {"ms_per_pair", m.ms_per_pair}});
+      if (!o.json)
+        std::printf("%-9s | %12.4f / %-12.4f | %12.3f / %-12.3f | %7.3f | %6.3f | %8.2f | %7.3f  %zu (degenerate %zu)"
+                    "  RPE10 rot %.2f deg\n",
+                    m.name.c_str(), m.rpe1.trans_mean_m, m.rpe1.trans_rms_m, m.rpe1.rot_mean_deg,
+                    m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
+                    m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg);
+    }
+    if (!o.json && le.methods.size() > 2 && le.methods[1].ms_per_pair > 0)
+      std::printf("icp is %.1fx faster than pcl_icp per pair\n", le.methods[2].ms_per_pair / le.methods[1].ms_per_pair);
+    j["logs"].push_back(jl);
+  }
+  if (o.json) std::cout << j.dump(2) << "\n";
+  if (done == 0 && failed > 0) throw InputError(o.logs.front(), "", "no log could be evaluated");
+  return failed ? 1 : 0;
+}
+
+CommandRegistrar reg{"map-eval",
+                     "Pose errors of odometry, our ICP and PCL's ICP against reference poses, with time per pair",
+                     [](CLI::App& sub) {
+                       auto o = std::make_shared<MapEvalOptions>();
+                       sub.add_option("logs", o->logs, "Logs with reference poses (corrected CARMEN, HDF5)")
+                           ->required();
+                       sub.add_flag("--json", o->json, "Print JSON instead of a table");
+                       sub.add_option("--config", o->config, "Config file (default: configs/paper.yaml)");
+                       sub.add_option("--max-scans", o->max_scans, "Only the first N scans of each log");
+                       sub.add_flag("--no-pcl", o->no_pcl, "Skip the PCL baseline");
+                       return [o] { return run_map_eval(*o); };
+                     }};
+
+}  // namespace
+}  // namespace tagalong

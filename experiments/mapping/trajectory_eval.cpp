@@ -1,0 +1,51 @@
+#include "experiments/mapping/trajectory_eval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <Eigen/Geometry>
+
+namespace tagalong::eval {
+
+RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t delta,
+                             double gross_trans_m, double gross_rot_deg) {
+  RpeStats s;
+  const std::size_t n = std::min(est.size(), ref.size());
+  if (delta == 0 || n <= delta) return s;
+  std::size_t gross = 0;
+  for (std::size_t i = 0; i + delta < n; ++i) {
+    const Pose2 e = ref[i].between(ref[i + delta]).inverse() * est[i].between(est[i + delta]);
+    const double t = e.translation().norm();
+    const double r = std::abs(e.theta_rad) * 180.0 / M_PI;
+    if (!std::isfinite(t) || !std::isfinite(r)) continue;
+    s.trans_mean_m += t;
+    s.trans_rms_m += t * t;
+    s.rot_mean_deg += r;
+    s.rot_rms_deg += r * r;
+    gross += (t > gross_trans_m || r > gross_rot_deg) ? 1 : 0;
+    ++s.pairs;
+  }
+  if (s.pairs == 0) return s;
+  const double k = double(s.pairs);
+  s.trans_mean_m /= k;
+  s.rot_mean_deg /= k;
+  s.trans_rms_m = std::sqrt(s.trans_rms_m / k);
+  s.rot_rms_deg = std::sqrt(s.rot_rms_deg / k);
+  s.gross_fraction = double(gross) / k;
+  return s;
+}
+
+double absolute_trajectory_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref) {
+  const std::size_t n = std::min(est.size(), ref.size());
+  if (n < 2) return 0.0;
+  Eigen::Matrix2Xd a(2, n), b(2, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a.col(i) = est[i].translation();
+    b.col(i) = ref[i].translation();
+  }
+  if (!a.allFinite() || !b.allFinite()) return NAN;
+  const Eigen::Matrix3d T = Eigen::umeyama(a, b, false);
+  const Eigen::Matrix2Xd al = (T.topLeftCorner<2, 2>() * a).colwise() + T.topRightCorner<2, 1>();
+  return std::sqrt((al - b).colwise().squaredNorm().mean());
+}
+
+}  // namespace tagalong::eval

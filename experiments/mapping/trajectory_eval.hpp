@@ -1,0 +1,26 @@
+#pragma once
+// Trajectory errors against a reference (the corrected Radish poses):
+// relative pose error over scan pairs `delta` apart and absolute trajectory
+// error after the best rigid 2-D alignment.
+#include <vector>
+
+#include "core/pose2.hpp"
+
+namespace tagalong::eval {
+
+struct RpeStats {
+  std::size_t pairs = 0;
+  double trans_mean_m = 0, trans_rms_m = 0;
+  double rot_mean_deg = 0, rot_rms_deg = 0;
+  double gross_fraction = 0;  // pairs with an error over the gross bounds
+};
+
+// Pairs (i, i+delta) over the common length; the error of pair i is
+// (ref_i^-1 ref_{i+delta})^-1 (est_i^-1 est_{i+delta}).
+RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t delta,
+                             double gross_trans_m = 0.2, double gross_rot_deg = 5.0);
+// RMS position error after aligning est to ref by a rigid motion (Umeyama,
+// no scale); 0 for fewer than 2 poses.
+double absolute_trajectory_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref);
+
+}  // namespace tagalong::eval
