@@ -1,0 +1,149 @@
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <doctest/doctest.h>
+
+#include "core/config.hpp"
+#include "planning/grid_astar.hpp"
+#include "planning/laplace_planner.hpp"
+#include "planning/path_metrics.hpp"
+#include "test_support.hpp"
+
+using namespace tagalong;
+using namespace tagalong::planning;
+
+namespace {
+// Four rooms joined by one-cell doors, 1 m per cell.
+OccupancyGrid four_rooms() {
+  OccupancyGrid g(41, 41, 1.0, Cell::Free);
+  for (int i = 0; i < 41; ++i) {
+    g.at(i, 0) = g.at(i, 40) = g.at(0, i) = g.at(40, i) = Cell::Occupied;
+    g.at(20, i) = g.at(i, 20) = Cell::Occupied;
+  }
+  g.at(20, 10) = g.at(20, 30) = g.at(10, 20) = Cell::Free;
+  return g;
+}
+Eigen::Vector2d c(int x, int y) { return {x + 0.5, y + 0.5}; }
+}  // namespace
+
+TEST_CASE("A* lengths on made maps: open diagonal, detour, no corner cutting") {
+  FreeMask m;
+  m.width = 10;
+  m.height = 10;
+  m.free.assign(100, 1);
+  auto p = astar(m, {0, 0}, {9, 9});
+  REQUIRE(p);
+  CHECK(p->length_cells == doctest::Approx(9 * std::sqrt(2.0)));
+  CHECK(astar(m, {0, 0}, {9, 3})->length_cells == doctest::Approx(6 + 3 * std::sqrt(2.0)));
+  // Two blocked cells touching at a corner: the diagonal between them is closed.
+  m.free[1 * 10 + 0] = 0;  // (0,1)
+  m.free[0 * 10 + 1] = 0;  // (1,0)
+  CHECK_FALSE(astar(m, {0, 0}, {1, 1}));
+  m.free[0 * 10 + 1] = 1;
+  CHECK(astar(m, {0, 0}, {1, 1})->length_cells == doctest::Approx(2.0));  // around, not through the corner
+  // A wall x = 5, y = 0..8: go round its top end.
+  for (int y = 0; y < 9; ++y) m.free[y * 10 + 5] = 0;
+  const auto q = astar(m, {4, 0}, {6, 0});
+  REQUIRE(q);
+  // (4,0) -> (4,8) straight 8 (diagonals cannot pass the wall), then
+  // (4,8)->(5,9) cut? (5,8) is blocked: no; so (4,8)->(4,9)->(5,9)->(6,9)? shortest:
+  // up 8 to (4,8), diag to... each side mirrors: 7 straight + 1 diag + 1 straight + 1 diag + 7 straight.
+  CHECK(q->length_cells == doctest::Approx(7 + std::sqrt(2.0) + 1 + std::sqrt(2.0) + 7));
+}
+
+TEST_CASE("Laplace planner on four rooms: reaches the goal, stays clear, never enters a wall") {
+  LaplacePlanner pl(four_rooms());
+  PlanningOptions o;
+  o.robot_radius_m = 0;
+  LaplacePlanner planner(four_rooms(), o);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> u(1, 39);
+  const ClearanceField cf(planner.mask());
+  int tried = 0;
+  while (tried < 40) {
+    const int x = u(rng), y = u(rng);
+    if (!planner.mask().is_free(x, y)) continue;
+    ++tried;
+    const PlanResult r = planner.plan(c(x, y), c(35, 35));
+    REQUIRE_MESSAGE(r.ok(), r.message);
+    CHECK((r.path_m.back() - c(35, 35)).norm() <= 1.0);
+    CHECK(r.min_clearance_m >= 0.5 - 1e-9);
+    std::vector<Eigen::Vector2d> cells(r.path_m.begin(), r.path_m.end());  // 1 m per cell, origin 0
+    CHECK_FALSE(cf.collides(cells));
+    const auto a = astar(planner.mask(), {x, y}, {35, 35});
+    REQUIRE(a);
+    CHECK(r.length_m >= a->length_cells * 0.85);  // any-angle may beat the 8-connected optimum a little
+    CHECK(r.length_m <= a->length_cells * 2.0 + 2);
+  }
+}
+
+TEST_CASE("robot radius inflates obstacles; re-plan after a new obstacle on the path goes around it") {
+  OccupancyGrid g(60, 30, 0.1, Cell::Free);  // 6 m x 3 m
+  for (int x = 0; x < 60; ++x) g.at(x, 0) = g.at(x, 29) = Cell::Occupied;
+  for (int y = 0; y < 30; ++y) g.at(0, y) = g.at(59, y) = Cell::Occupied;
+  PlanningOptions o;
+  o.robot_radius_m = 0.2;
+  LaplacePlanner planner(g, o);
+  CHECK_FALSE(planner.mask().is_free(2, 15));  // within 0.2 m of the left wall
+  CHECK(planner.mask().is_free(3, 15));
+  const Eigen::Vector2d start(0.55, 1.5), goal(5.45, 1.5);
+  const PlanResult r1 = planner.plan(start, goal);
+  REQUIRE(r1.ok());
+  CHECK(r1.min_clearance_m >= 0.2);
+  // Drop a 0.6 m block on the straight line.
+  std::vector<Eigen::Vector2i> block;
+  for (int y = 12; y < 18; ++y)
+    for (int x = 28; x < 32; ++x) block.emplace_back(x, y);
+  const PlanResult r2 = planner.add_obstacles_and_replan(block, start);
+  REQUIRE_MESSAGE(r2.ok(), r2.message);
+  CHECK(r2.solve.solver == "warm_worklist");
+  CHECK(r2.solve.time_ms >= 0);
+  CHECK(r2.length_m > r1.length_m);
+  const ClearanceField raw(inflate(planner.grid(), 0.0));
+  std::vector<Eigen::Vector2d> cells;
+  for (const auto& p : r2.path_m) cells.push_back(planner.to_cells(p));
+  CHECK_FALSE(raw.collides(cells));
+  CHECK(raw.min_clearance(cells) * 0.1 >= 0.2 - 1e-9);
+}
+
+TEST_CASE("bad input: start or goal blocked or off the map, no path, empty map, give a clean status") {
+  PlanningOptions o;
+  o.robot_radius_m = 0;
+  LaplacePlanner planner(four_rooms(), o);
+  CHECK(planner.plan(c(20, 5), c(35, 35)).status == PlanStatus::StartInvalid);
+  CHECK(planner.plan(c(5, 5), c(20, 5)).status == PlanStatus::GoalInvalid);
+  CHECK(planner.plan(c(5, 5), c(80, 5)).status == PlanStatus::GoalInvalid);
+  CHECK(planner.plan(c(-3, 5), c(35, 35)).status == PlanStatus::StartInvalid);
+  CHECK(planner.plan({NAN, 1}, c(35, 35)).status == PlanStatus::StartInvalid);
+  OccupancyGrid split = four_rooms();
+  split.at(20, 10) = split.at(20, 30) = split.at(10, 20) = Cell::Occupied;
+  LaplacePlanner p2(split, o);
+  const PlanResult r = p2.plan(c(5, 5), c(35, 35));
+  CHECK(r.status == PlanStatus::NoPath);
+  CHECK_FALSE(r.message.empty());
+  CHECK_FALSE(astar(p2.mask(), {5, 5}, {35, 35}));
+  LaplacePlanner empty(OccupancyGrid(0, 0, 0.05), o);
+  CHECK(empty.plan({0, 0}, {0, 0}).status == PlanStatus::GoalInvalid);
+  OccupancyGrid bad(3, 3, 0.05);
+  bad.cells.pop_back();
+  CHECK_THROWS_AS(LaplacePlanner(bad, o), InputError);
+  // A new obstacle on the goal: a clean status too.
+  LaplacePlanner p3(four_rooms(), o);
+  REQUIRE(p3.plan(c(5, 5), c(35, 35)).ok());
+  CHECK(p3.add_obstacles_and_replan({{35, 35}}, c(5, 5)).status == PlanStatus::GoalInvalid);
+}
+
+TEST_CASE("planning options: paper.yaml's section equals the defaults; bad values are named") {
+  const ConfigReader cfg = ConfigReader::load(std::string(TAGALONG_SOURCE_DIR) + "/configs/paper.yaml");
+  const PlanningOptions a = PlanningOptions::from_yaml(cfg.child("planning")), b;
+  CHECK(a.robot_radius_m == b.robot_radius_m);
+  CHECK(a.residual_tol == b.residual_tol);
+  CHECK(a.step_cells == b.step_cells);
+  CHECK(int(a.solver) == int(b.solver));
+  test::TempDir tmp("plancfg");
+  std::ofstream(tmp.file("bad.yaml")) << "planning:\n  solver: magic\n";
+  CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad.yaml")).child("planning")), InputError);
+  std::ofstream(tmp.file("bad2.yaml")) << "planning:\n  colour: red\n";
+  CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad2.yaml")).child("planning")), InputError);
+}

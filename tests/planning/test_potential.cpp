@@ -1,0 +1,165 @@
+#include <cmath>
+#include <random>
+
+#include <doctest/doctest.h>
+
+#include "planning/gradient_path.hpp"
+#include "planning/log_potential.hpp"
+#include "planning/plain_potential.hpp"
+
+using namespace tagalong;
+using namespace tagalong::planning;
+
+namespace {
+FreeMask all_free(int w, int h) {
+  FreeMask m;
+  m.width = w;
+  m.height = h;
+  m.free.assign(std::size_t(w) * h, 1);
+  return m;
+}
+void block(FreeMask& m, int x, int y) { m.free[std::size_t(y) * m.width + x] = 0; }
+}  // namespace
+
+TEST_CASE("potential of a disc around a point goal is the lattice Green's function a + b ln r") {
+  // psi = 1 at the centre cell, 0 outside radius R. On the 5-point lattice the
+  // harmonic function with a unit point source is the potential kernel
+  // a(x) = (2/pi) ln|x| + (2 gamma + ln 8)/pi + O(|x|^-2) (Spitzer), so
+  // psi(x) = 1 - a(x) / a(R): the analytic a + b ln r with b = -(2/pi)/a(R).
+  const int R = 60, n = 2 * R + 3, c = R + 1;
+  FreeMask m = all_free(n, n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      if (std::hypot(x - c, y - c) > R) block(m, x, y);
+  SolveStats st;
+  const LogPotential pot = solve_direct(m, {c, c}, &st);
+  CHECK(st.residual < 1e-9);
+  const double kappa = (2 * 0.57721566490153286 + std::log(8.0)) / M_PI;
+  const double aR = 2 / M_PI * std::log(double(R) + 0.5) + kappa;
+  double worst = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double r = std::hypot(x - c, y - c);
+      if (r < 4 || r > R - 4) continue;
+      const double psi = std::exp(-pot.at(x, y));
+      const double expect = 1 - (2 / M_PI * std::log(r) + kappa) / aR;
+      worst = std::max(worst, std::abs(psi - expect));
+    }
+  CHECK(worst < 0.01);
+}
+
+TEST_CASE("a one-cell-wide corridor of 3000 cells: plain double SOR stalls, the log potential reaches the goal") {
+  const int len = 3000;
+  FreeMask m = all_free(len + 2, 3);
+  for (int x = 0; x < len + 2; ++x) block(m, x, 0), block(m, x, 2);
+  block(m, 0, 1);
+  block(m, len + 1, 1);
+  const Eigen::Vector2i goal(1, 1), start(len, 1);
+
+  const PlainPotential plain = solve_plain_sor(m, goal);
+  CHECK(plain.at(start.x(), start.y()) == 1.0);  // exactly: no gradient left
+  const PlainDescent pd = descend_plain(m, plain, start, goal);
+  CHECK_FALSE(pd.reached);
+  CHECK(pd.steps < 100);
+
+  const LogPotential pot = solve_direct(m, goal);
+  // In a 1-wide corridor psi shrinks by 2 - sqrt 3 per cell (psi_{i+1} + psi_{i-1} = 4 psi_i).
+  const double rate = (pot.at(start.x(), start.y()) - pot.at(101, 1)) / (start.x() - 101);
+  CHECK(rate == doctest::Approx(-std::log(2 - std::sqrt(3.0))).epsilon(1e-9));
+  CHECK(pot.at(start.x(), start.y()) > 3000);  // psi ~ 1e-1700: far below any double
+  const Descent d = descend(m, pot, {start.x() + 0.5, 1.5});
+  REQUIRE(d.status == DescentStatus::Reached);
+  CHECK((d.points.back() - Eigen::Vector2d(1.5, 1.5)).norm() <= 1.0);
+}
+
+TEST_CASE("a serpentine maze: red-black SOR and the direct solve agree, and the descent reaches the goal") {
+  // 1-wide corridors joined at alternate ends: a path of ~900 cells.
+  const int w = 31, h = 31;
+  FreeMask m = all_free(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1 || y % 2 == 0) block(m, x, y);
+  for (int y = 2; y < h - 1; y += 2) m.free[std::size_t(y) * w + ((y / 2) % 2 ? w - 2 : 1)] = 1;
+  const Eigen::Vector2i goal(1, 1), start(1, h - 2);
+  SolveStats sd, ss;
+  const LogPotential direct = solve_direct(m, goal, &sd);
+  PlanningOptions o;
+  o.residual_tol = 1e-10;
+  const LogPotential sor = solve_red_black_sor(m, goal, o, &ss);
+  CHECK(ss.residual <= 1e-10);
+  CHECK(sd.unknowns == ss.unknowns);
+  double worst = 0;
+  for (std::size_t i = 0; i < direct.u.size(); ++i)
+    if (direct.u[i] < kInf) worst = std::max(worst, std::abs(direct.u[i] - sor.u[i]) / direct.u[i]);
+    else CHECK(sor.u[i] == kInf);
+  CHECK(worst < 1e-6);
+  CHECK(direct.at(start.x(), start.y()) > 1000);  // far beyond double's range as psi
+  const Descent d = descend(m, direct, {start.x() + 0.5, start.y() + 0.5});
+  CHECK(d.status == DescentStatus::Reached);
+}
+
+TEST_CASE("residual is the relative Laplace residual and both solvers stop below the stated tolerance") {
+  std::mt19937 rng(7);
+  FreeMask m = all_free(48, 40);
+  std::bernoulli_distribution wall(0.2);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (wall(rng)) block(m, x, y);
+  m.free[5 * 48 + 5] = 1;
+  PlanningOptions o;
+  o.residual_tol = 1e-7;
+  SolveStats ss, sd;
+  const LogPotential sor = solve_red_black_sor(m, {5, 5}, o, &ss);
+  const LogPotential dir = solve_direct(m, {5, 5}, &sd);
+  CHECK(ss.residual <= 1e-7);
+  CHECK(sd.residual < 1e-10);
+  CHECK(max_residual(m, sor) == doctest::Approx(ss.residual));
+  // Hand check of one cell: psi = mean of its four neighbours' psi.
+  for (int y = 1; y < m.height - 1; ++y)
+    for (int x = 1; x < m.width - 1; ++x) {
+      if (!m.is_free(x, y) || dir.at(x, y) == kInf || (x == 5 && y == 5)) continue;
+      const double s = std::exp(-dir.at(x + 1, y)) + std::exp(-dir.at(x - 1, y)) + std::exp(-dir.at(x, y + 1)) +
+                       std::exp(-dir.at(x, y - 1));
+      CHECK(s / 4 == doctest::Approx(std::exp(-dir.at(x, y))).epsilon(1e-9));
+      y = m.height;  // one cell is enough
+      break;
+    }
+}
+
+TEST_CASE("warm re-solve after new obstacles equals a full solve") {
+  FreeMask m = all_free(60, 50);
+  for (int x = 0; x < 60; ++x) block(m, x, 0), block(m, x, 49);
+  for (int y = 0; y < 50; ++y) block(m, 0, y), block(m, 59, y);
+  for (int y = 0; y < 35; ++y) block(m, 30, y);  // a wall with a gap at the top
+  PlanningOptions o;
+  o.residual_tol = 1e-10;
+  LogPotential pot = solve_direct(m, {5, 5});
+  std::vector<Eigen::Vector2i> added;
+  for (int y = 38; y < 42; ++y)
+    for (int x = 28; x < 33; ++x) {
+      block(m, x, y);
+      added.emplace_back(x, y);
+    }
+  const SolveStats st = resolve_warm(m, added, o, pot);
+  CHECK_FALSE(st.fell_back);
+  CHECK(st.residual <= 1e-10);
+  const LogPotential full = solve_direct(m, {5, 5});
+  double worst = 0;
+  for (std::size_t i = 0; i < full.u.size(); ++i) {
+    if (full.u[i] == kInf) {
+      CHECK(pot.u[i] == kInf);
+      continue;
+    }
+    worst = std::max(worst, std::abs(full.u[i] - pot.u[i]));
+  }
+  CHECK(worst < 1e-5);
+  // Closing the gap cuts the right half off: a clean no-path, not a hang.
+  added.clear();
+  for (int y = 35; y < 49; ++y) {
+    block(m, 30, y);
+    added.emplace_back(30, y);
+  }
+  resolve_warm(m, added, o, pot);
+  CHECK(pot.at(50, 10) == kInf);
+  CHECK(pot.at(10, 40) < kInf);
+}

@@ -1,0 +1,74 @@
+#pragma once
+// The harmonic (Laplace) potential of section 5, stored in log space.
+//
+// Why log space: the harmonic function psi with psi = 1 at the goal and
+// psi = 0 on obstacles and the map border decays geometrically along narrow
+// passages (by 2 - sqrt 3 = 0.268 per cell in a one-cell-wide corridor).
+// Stored as phi = 1 - psi in double, phi is exactly 1.0 thirty cells down such
+// a corridor; stored as psi it underflows to 0 after ~550 cells (2^-1074), and
+// the gradient a descent follows is then exactly zero. We store
+//     U = -ln psi      (0 at the goal, +inf on obstacles / unreachable cells)
+// which is a monotone function of the harmonic field (same level sets, same
+// descent directions, no local minima) and stays representable on any map
+// (about -1.32 per cell in a 1-wide corridor: a 10^6-cell maze is U ~ 1.3e6).
+// The solvers never form psi in double either (see log_potential_direct.cpp
+// and log_potential_sor.cpp for how each one keeps the range).
+//
+// Convergence is judged by one relative residual for all solvers: for each
+// free cell, |U - U_gs| where U_gs = ln 4 - ln sum_{4 neighbours} exp(-U_j) is
+// the value a Gauss-Seidel update would give; this equals, to first order,
+// |1 - (sum of neighbours' psi) / (4 psi)|, the residual of the 5-point
+// Laplace equation relative to the cell's own value.
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/free_space.hpp"
+#include "planning/planning_options.hpp"
+
+namespace tagalong::planning {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct LogPotential {
+  int width = 0, height = 0;
+  Eigen::Vector2i goal{0, 0};
+  std::vector<double> u;  // -ln psi per cell, row-major; +inf where blocked or unreachable
+  double at(int ix, int iy) const {
+    return (ix < 0 || iy < 0 || ix >= width || iy >= height) ? kInf : u[std::size_t(iy) * width + ix];
+  }
+  bool reachable(int ix, int iy) const { return at(ix, iy) < kInf; }
+};
+
+struct SolveStats {
+  std::string solver;        // "direct", "red_black_sor", "warm_worklist"
+  double residual = 0;       // max relative residual at the end (see above)
+  long iterations = 0;       // sweeps (SOR), cell updates (worklist), 1 (direct)
+  std::size_t unknowns = 0;  // free cells connected to the goal, goal excluded
+  double time_ms = 0;
+  bool fell_back = false;    // warm re-solve gave up and did a full solve
+};
+
+// The Gauss-Seidel value of free cell (ix, iy) from its 4 neighbours.
+double gauss_seidel_value(const FreeMask& mask, const LogPotential& pot, int ix, int iy);
+// Max relative residual over free non-goal cells.
+double max_residual(const FreeMask& mask, const LogPotential& pot);
+
+// Full solves. The goal must be a free cell (InputError otherwise).
+LogPotential solve_direct(const FreeMask& mask, Eigen::Vector2i goal, SolveStats* stats = nullptr);
+LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
+                                 SolveStats* stats = nullptr);
+LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
+                             SolveStats* stats = nullptr);
+
+// Re-converges `pot` after `mask` gained blocked cells (`newly_blocked`), from
+// its previous values: cells are relaxed (log-space Gauss-Seidel) only where
+// their residual exceeds the tolerance, spreading outward from the change.
+// Falls back to a full solve when the change is not local (budget exceeded).
+SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
+                        const PlanningOptions& opts, LogPotential& pot);
+
+}  // namespace tagalong::planning

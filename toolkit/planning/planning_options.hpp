@@ -1,0 +1,29 @@
+#pragma once
+// Parameters of the return planner (paper section 5). The paper names the
+// Laplace potential method and nothing more; every number here is our choice
+// and configs/paper.yaml (section `planning`) says why.
+#include "core/config.hpp"
+
+namespace tagalong::planning {
+
+enum class SolverKind { Direct, RedBlackSor };
+
+struct PlanningOptions {
+  double robot_radius_m = 0.25;     // obstacles are inflated by this much
+  bool unknown_is_obstacle = true;  // never plan through unmapped cells
+  SolverKind solver = SolverKind::Direct;
+  // Stop when every free cell's relative residual |1 - (sum of neighbours)/(4 psi)|
+  // (= the log-space change a Gauss-Seidel update would make) is below this.
+  double residual_tol = 1e-6;
+  int max_sweeps = 200000;        // red-black SOR: give up (RuntimeError) after this
+  double sor_omega = 0.0;         // 0 = the optimal omega of a square of the map's size
+  int threads = 0;                // OpenMP threads for the SOR reference; 0 = default
+  double step_cells = 0.5;        // gradient-descent step length
+  // Warm re-solve: relax only where the residual exceeds the tolerance; fall back
+  // to a full solve after this many cell updates per free cell.
+  double resolve_budget_per_cell = 40.0;
+
+  static PlanningOptions from_yaml(const ConfigReader& cfg);
+};
+
+}  // namespace tagalong::planning
