@@ -53,7 +53,7 @@ planning:
   solver: direct              # direct LDL^T, or red_black_sor (the reference)
   residual_tol: 1.0e-6        # relative Laplace residual at which both solvers stop (our choice)
   max_sweeps: 200000
-  sor_omega: 0.0              # 0 = optimal omega of a square of the map's size
+  sor_omega: 1.0              # 1 = red-black Gauss-Seidel (the reference); see planning_options.hpp
   threads: 0
   step_cells: 0.5             # gradient-descent step, cells (our choice)
   resolve_budget_per_cell: 40.0

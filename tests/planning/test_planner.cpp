@@ -46,10 +46,10 @@ TEST_CASE("A* lengths on made maps: open diagonal, detour, no corner cutting") {
   for (int y = 0; y < 9; ++y) m.free[y * 10 + 5] = 0;
   const auto q = astar(m, {4, 0}, {6, 0});
   REQUIRE(q);
-  // (4,0) -> (4,8) straight 8 (diagonals cannot pass the wall), then
-  // (4,8)->(5,9) cut? (5,8) is blocked: no; so (4,8)->(4,9)->(5,9)->(6,9)? shortest:
-  // up 8 to (4,8), diag to... each side mirrors: 7 straight + 1 diag + 1 straight + 1 diag + 7 straight.
-  CHECK(q->length_cells == doctest::Approx(7 + std::sqrt(2.0) + 1 + std::sqrt(2.0) + 7));
+  // The only way past is (5,9), entered straight from (4,9) and left to (6,9)
+  // (the diagonals (4,8)->(5,9) and (5,9)->(6,8) would cut (5,8)'s corner):
+  // 9 up + 2 across + 9 down.
+  CHECK(q->length_cells == doctest::Approx(20.0));
 }
 
 TEST_CASE("Laplace planner on four rooms: reaches the goal, stays clear, never enters a wall") {

@@ -64,7 +64,8 @@ TEST_CASE("a one-cell-wide corridor of 3000 cells: plain double SOR stalls, the 
 
   const LogPotential pot = solve_direct(m, goal);
   // In a 1-wide corridor psi shrinks by 2 - sqrt 3 per cell (psi_{i+1} + psi_{i-1} = 4 psi_i).
-  const double rate = (pot.at(start.x(), start.y()) - pot.at(101, 1)) / (start.x() - 101);
+  // (Measured away from both ends, where the reflected solution r^-i matters.)
+  const double rate = (pot.at(2001, 1) - pot.at(101, 1)) / (2001 - 101);
   CHECK(rate == doctest::Approx(-std::log(2 - std::sqrt(3.0))).epsilon(1e-9));
   CHECK(pot.at(start.x(), start.y()) > 3000);  // psi ~ 1e-1700: far below any double
   const Descent d = descend(m, pot, {start.x() + 0.5, 1.5});
@@ -73,8 +74,8 @@ TEST_CASE("a one-cell-wide corridor of 3000 cells: plain double SOR stalls, the 
 }
 
 TEST_CASE("a serpentine maze: red-black SOR and the direct solve agree, and the descent reaches the goal") {
-  // 1-wide corridors joined at alternate ends: a path of ~900 cells.
-  const int w = 31, h = 31;
+  // 1-wide corridors joined at alternate ends: a path of ~1800 cells.
+  const int w = 61, h = 61;
   FreeMask m = all_free(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -93,7 +94,7 @@ TEST_CASE("a serpentine maze: red-black SOR and the direct solve agree, and the 
     if (direct.u[i] < kInf) worst = std::max(worst, std::abs(direct.u[i] - sor.u[i]) / direct.u[i]);
     else CHECK(sor.u[i] == kInf);
   CHECK(worst < 1e-6);
-  CHECK(direct.at(start.x(), start.y()) > 1000);  // far beyond double's range as psi
+  CHECK(direct.at(start.x(), start.y()) > 745);  // psi < 2^-1074: zero even as a denormal double
   const Descent d = descend(m, direct, {start.x() + 0.5, start.y() + 0.5});
   CHECK(d.status == DescentStatus::Reached);
 }
@@ -133,26 +134,44 @@ TEST_CASE("warm re-solve after new obstacles equals a full solve") {
   for (int y = 0; y < 35; ++y) block(m, 30, y);  // a wall with a gap at the top
   PlanningOptions o;
   o.residual_tol = 1e-10;
+  o.resolve_budget_per_cell = 1e6;
   LogPotential pot = solve_direct(m, {5, 5});
+  auto worst_diff = [&](const LogPotential& a) {
+    const LogPotential full = solve_direct(m, {5, 5});
+    double worst = 0;
+    for (std::size_t i = 0; i < full.u.size(); ++i) {
+      if (full.u[i] == kInf) {
+        CHECK(a.u[i] == kInf);
+        continue;
+      }
+      worst = std::max(worst, std::abs(full.u[i] - a.u[i]));
+    }
+    return worst;
+  };
+  // A small block in the left room, near the goal: a local change.
   std::vector<Eigen::Vector2i> added;
-  for (int y = 38; y < 42; ++y)
-    for (int x = 28; x < 33; ++x) {
+  for (int y = 8; y < 11; ++y)
+    for (int x = 8; x < 11; ++x) {
       block(m, x, y);
       added.emplace_back(x, y);
     }
   const SolveStats st = resolve_warm(m, added, o, pot);
   CHECK_FALSE(st.fell_back);
   CHECK(st.residual <= 1e-10);
-  const LogPotential full = solve_direct(m, {5, 5});
-  double worst = 0;
-  for (std::size_t i = 0; i < full.u.size(); ++i) {
-    if (full.u[i] == kInf) {
-      CHECK(pot.u[i] == kInf);
-      continue;
+  CHECK(worst_diff(pot) < 1e-6);
+  // A block in the gap changes the flux into the whole right room: the
+  // work list gives up within its budget and the result is a full solve.
+  added.clear();
+  for (int y = 38; y < 42; ++y)
+    for (int x = 28; x < 33; ++x) {
+      block(m, x, y);
+      added.emplace_back(x, y);
     }
-    worst = std::max(worst, std::abs(full.u[i] - pot.u[i]));
-  }
-  CHECK(worst < 1e-5);
+  PlanningOptions tight = o;
+  tight.resolve_budget_per_cell = 5;
+  const SolveStats st2 = resolve_warm(m, added, tight, pot);
+  CHECK(st2.fell_back);
+  CHECK(worst_diff(pot) < 1e-9);
   // Closing the gap cuts the right half off: a clean no-path, not a hang.
   added.clear();
   for (int y = 35; y < 49; ++y) {

@@ -4,9 +4,9 @@
 // A cell's Gauss-Seidel value is U_gs = ln 4 - logsumexp(-U_neighbours),
 // computed relative to the smallest neighbour so that nothing under- or
 // overflows. Over-relaxation psi <- psi + omega (psi_gs - psi) becomes
-// U <- U - log1p(omega * expm1(U - U_gs)); where that factor would make psi
-// negative (a large overshoot far ahead of the front), the plain
-// Gauss-Seidel value is taken instead. Cells of one colour depend only on the
+// U <- U - log(1 + omega * expm1(U - U_gs)); where the cell is far from its
+// Gauss-Seidel value (ahead of the front that spreads from the goal) the plain
+// Gauss-Seidel value is taken instead (see the loop). Cells of one colour depend only on the
 // other colour, so each half-sweep is split across OpenMP threads by rows.
 #include <algorithm>
 #include <chrono>
@@ -38,7 +38,7 @@ LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, con
   for (std::size_t i = 0; i < comp.size(); ++i)
     if (comp[i] == comp[gi] && i != gi) active[i] = 1, ++unknowns;
 
-  const double omega = opts.sor_omega > 0 ? opts.sor_omega : 2.0 / (1.0 + std::sin(M_PI / std::max(2, std::max(w, h))));
+  const double omega = opts.sor_omega;
   const int threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
   double residual = kInf;
   long sweeps = 0;
@@ -46,6 +46,9 @@ LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, con
     if (sweeps >= opts.max_sweeps)
       throw RuntimeError("planning: red-black SOR did not reach residual " + std::to_string(opts.residual_tol) +
                          " in " + std::to_string(opts.max_sweeps) + " sweeps (at " + std::to_string(residual) + ")");
+    // Plain Gauss-Seidel until the front from the goal has reached every
+    // cell (all residuals below 1), then over-relaxation.
+    const bool over_relax = omega != 1.0 && residual < 1.0;
     residual = 0;
     for (int colour = 0; colour < 2; ++colour) {
       double res_colour = 0;
@@ -64,8 +67,16 @@ LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, con
           }
           const double a = u - g;  // ln(psi_gs / psi)
           res_colour = std::max(res_colour, std::abs(a));
-          const double f = 1.0 + omega * std::expm1(a);
-          u = f > 1e-3 ? u - std::log(f) : g;
+          // Over-relax only once the cell is within a factor e of its
+          // Gauss-Seidel value: psi cannot go negative in log space, and
+          // over-relaxing the far-off values ahead of the front makes the
+          // iteration cycle instead of converge.
+          if (over_relax && std::abs(a) < 1.0) {
+            const double f = 1.0 + omega * std::expm1(a);
+            u = f > 0.05 ? u - std::log(f) : g;
+          } else {
+            u = g;
+          }
         }
       }
       residual = std::max(residual, res_colour);

@@ -12,7 +12,7 @@ double path_length(const std::vector<Eigen::Vector2d>& pts) {
   return s;
 }
 
-ClearanceField::ClearanceField(const FreeMask& mask) : mask_(&mask) {
+ClearanceField::ClearanceField(const FreeMask& mask) : mask_(mask) {
   // A one-cell blocked frame stands for the map border.
   cv::Mat freem = cv::Mat::zeros(mask.height + 2, mask.width + 2, CV_8U);
   for (int iy = 0; iy < mask.height; ++iy)
@@ -23,7 +23,7 @@ ClearanceField::ClearanceField(const FreeMask& mask) : mask_(&mask) {
 
 double ClearanceField::clearance(const Eigen::Vector2d& p) const {
   const int cx = int(std::floor(p.x())), cy = int(std::floor(p.y()));
-  if (!mask_->is_free(cx, cy)) return 0.0;
+  if (!mask_.is_free(cx, cy)) return 0.0;
   const double dc = centre_dist_.at<float>(cy + 1, cx + 1);
   constexpr int kExact = 6;
   if (dc > kExact) return dc - (p - Eigen::Vector2d(cx + 0.5, cy + 0.5)).norm() - M_SQRT1_2;
@@ -31,7 +31,7 @@ double ClearanceField::clearance(const Eigen::Vector2d& p) const {
   const int r = kExact + 1;
   for (int jy = cy - r; jy <= cy + r; ++jy)
     for (int jx = cx - r; jx <= cx + r; ++jx) {
-      if (mask_->is_free(jx, jy)) continue;
+      if (mask_.is_free(jx, jy)) continue;
       const double dx = std::max({double(jx) - p.x(), 0.0, p.x() - (jx + 1.0)});
       const double dy = std::max({double(jy) - p.y(), 0.0, p.y() - (jy + 1.0)});
       best = std::min(best, std::hypot(dx, dy));
@@ -64,7 +64,7 @@ double ClearanceField::min_clearance(const std::vector<Eigen::Vector2d>& pts, do
 bool ClearanceField::collides(const std::vector<Eigen::Vector2d>& pts, double step) const {
   bool hit = false;
   sample_path(pts, step, [&](const Eigen::Vector2d& q) {
-    if (!mask_->is_free(int(std::floor(q.x())), int(std::floor(q.y())))) hit = true;
+    if (!mask_.is_free(int(std::floor(q.x())), int(std::floor(q.y())))) hit = true;
     return !hit;
   });
   return hit;

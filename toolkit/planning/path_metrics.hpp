@@ -26,7 +26,7 @@ class ClearanceField {
   bool collides(const std::vector<Eigen::Vector2d>& pts, double step_cells = 0.02) const;
 
  private:
-  const FreeMask* mask_;
+  FreeMask mask_;
   cv::Mat centre_dist_;  // distance of each cell centre to the nearest blocked centre (padded by one)
 };
 

@@ -21,7 +21,7 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   if (!(o.robot_radius_m >= 0)) cfg.fail("robot_radius_m", "must be >= 0");
   if (!(o.residual_tol > 0 && o.residual_tol < 1)) cfg.fail("residual_tol", "must be in (0, 1)");
   if (o.max_sweeps < 1) cfg.fail("max_sweeps", "must be >= 1");
-  if (!(o.sor_omega == 0 || (o.sor_omega >= 1 && o.sor_omega < 2))) cfg.fail("sor_omega", "must be 0 or in [1, 2)");
+  if (!(o.sor_omega >= 1 && o.sor_omega < 2)) cfg.fail("sor_omega", "must be in [1, 2)");
   if (!(o.step_cells > 0 && o.step_cells <= 1)) cfg.fail("step_cells", "must be in (0, 1]");
   if (!(o.resolve_budget_per_cell > 0)) cfg.fail("resolve_budget_per_cell", "must be > 0");
   return o;

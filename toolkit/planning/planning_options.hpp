@@ -16,7 +16,11 @@ struct PlanningOptions {
   // (= the log-space change a Gauss-Seidel update would make) is below this.
   double residual_tol = 1e-6;
   int max_sweeps = 200000;        // red-black SOR: give up (RuntimeError) after this
-  double sor_omega = 0.0;         // 0 = the optimal omega of a square of the map's size
+  // Over-relaxation of the reference solver. 1 = red-black Gauss-Seidel, the
+  // reference. No single omega suits a map: the optimum is ~1.07 in a
+  // one-cell corridor and ~1.99 in a 512-cell room, and too large an omega
+  // in a corridor makes the log-space iteration cycle instead of converge.
+  double sor_omega = 1.0;
   int threads = 0;                // OpenMP threads for the SOR reference; 0 = default
   double step_cells = 0.5;        // gradient-descent step length
   // Warm re-solve: relax only where the residual exceeds the tolerance; fall back
