@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include "core/config.hpp"
+#include "io/map_io.hpp"
 #include "planning/grid_astar.hpp"
 #include "planning/laplace_planner.hpp"
 #include "planning/path_metrics.hpp"
@@ -146,4 +147,28 @@ TEST_CASE("planning options: paper.yaml's section equals the defaults; bad value
   CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad.yaml")).child("planning")), InputError);
   std::ofstream(tmp.file("bad2.yaml")) << "planning:\n  colour: red\n";
   CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad2.yaml")).child("planning")), InputError);
+}
+
+TEST_CASE("A* lengths equal the MovingAI scenarios' optimal_length on real maps") {
+  const std::string dir = REQUIRE_SHARED_DATA("grid/movingai");
+  for (const char* name : {"rooms/8room_000", "mazes/maze512-1-0", "random/random512-10-0", "dao/brc100d",
+                           "cities/Berlin_0_256"}) {
+    const std::string base = dir + "/" + name + ".map";
+    const OccupancyGrid g = io::read_movingai_map(base);
+    const auto scen = io::read_movingai_scen(base + ".scen");
+    REQUIRE(scen.size() > 10);
+    const FreeMask m = inflate(g, 0.0);
+    // A spread of buckets, the longest included.
+    for (std::size_t k = 0; k < scen.size(); k += scen.size() / 6) {
+      const auto& s = scen[std::min(k, scen.size() - 1)];
+      const auto a = astar(m, io::movingai_cell(s.start_x, s.start_y, g.height), io::movingai_cell(s.goal_x, s.goal_y, g.height));
+      REQUIRE(a);
+      // Scenario files print 3 to 8 decimals.
+      CHECK_MESSAGE(std::abs(a->length_cells - s.optimal_length) <= 1e-3, std::string(name));
+    }
+    const auto& s = scen.back();
+    const auto a = astar(m, io::movingai_cell(s.start_x, s.start_y, g.height), io::movingai_cell(s.goal_x, s.goal_y, g.height));
+    REQUIRE(a);
+    CHECK(std::abs(a->length_cells - s.optimal_length) <= 1e-3);
+  }
 }
