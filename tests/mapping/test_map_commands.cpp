@@ -1,0 +1,54 @@
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include <doctest/doctest.h>
+
+#include "experiments/mapping/made_scene.hpp"
+#include "experiments/mapping/removal_check.hpp"
+#include "io/log_hdf5.hpp"
+#include "io/map_io.hpp"
+#include "test_support.hpp"
+
+using namespace tagalong;
+
+TEST_CASE("Made outward way: the followed person and the passer-by leave no occupied cell") {
+  const Log log = scene::made_outward_log(40, 1);
+  const auto rc = eval::check_moving_object_removal(log, mapping::OccupancyOptions{});
+  REQUIRE(rc.available);
+  CHECK(rc.person_cells > 100);
+  CHECK(rc.person_occupied == 0);
+  CHECK(rc.wall_near_fraction() >= 0.98);
+}
+
+TEST_CASE("tagalong map and map-eval on a made HDF5 log") {
+  test::TempDir dir("map");
+  Log log = scene::made_outward_log(25, 2);
+  const std::string h5 = dir.file("made.h5");
+  io::write_log_hdf5(log, h5);
+  REQUIRE(test::run_tagalong("map " + h5 + " --out " + dir.file("out")) == 0);
+  for (const char* f : {"static_map.png", "map.yaml", "map.pgm", "trajectory.csv", "map_trajectory.png"})
+    CHECK(std::filesystem::exists(dir.file(std::string("out/") + f)));
+  const OccupancyGrid g = io::read_map(dir.file("out/map.yaml"));
+  CHECK(g.count(Cell::Occupied) > 100);
+  CHECK(g.resolution_m == doctest::Approx(0.05));
+
+  REQUIRE(test::run_tagalong("map-eval --json " + h5 + " " + dir.file("missing.log"), dir.file("eval.json")) == 1);
+  std::ifstream in(dir.file("eval.json"));
+  const auto j = nlohmann::json::parse(in);
+  REQUIRE(j["logs"].size() == 1);  // the missing log is reported and skipped
+  const auto& l = j["logs"][0];
+  CHECK(l["scans"] == 25);
+  REQUIRE(l["methods"].size() >= 2);
+  CHECK(l["methods"][0]["name"] == "odometry");
+  CHECK(l["methods"][1]["name"] == "icp");
+  for (const char* k : {"rpe1_trans_m", "rpe1_rot_deg", "rpe10_trans_m", "rpe10_rot_deg", "ate_m", "gross_fraction",
+                        "ms_per_pair"})
+    CHECK(l["methods"][1].contains(k));
+  CHECK(l["methods"][1]["rpe1_rot_deg"].get<double>() < l["methods"][0]["rpe1_rot_deg"].get<double>());
+  // A log without reference poses cannot be evaluated: reported, exit 2.
+  log.reference_poses.clear();
+  log.truth.clear();
+  io::write_log_hdf5(log, dir.file("noref.h5"));
+  CHECK(test::run_tagalong("map-eval " + dir.file("noref.h5")) == 2);
+}
