@@ -65,7 +65,7 @@ TEST_CASE("CARMEN FLASER: beams, angles, stamps, params and bad ranges") {
   CHECK(s.angle_increment_rad == doctest::Approx(M_PI / 4));
   CHECK(s.stamp_s == 10.0);
   CHECK(s.mount.x_m == 0.25);
-  CHECK(s.valid == std::vector<std::uint8_t>{1, 1, 0, 0, 0});  // NaN, negative, beyond 81.9 m
+  CHECK(s.valid == std::vector<std::uint8_t>{1, 1, 0, 0, 0});  // NaN, negative, the no-return cluster at 90 m
   CHECK(log.info.invalid_beams == 3);
   CHECK(log.info.non_monotonic_stamps == 1);  // 9.5 after 10.0
   CHECK(log.info.attributes.at("param.robot_frontlaser_offset") == "0.25");
@@ -79,6 +79,25 @@ TEST_CASE("CARMEN FLASER: beams, angles, stamps, params and bad ranges") {
   const Log even = io::parse_carmen("m", flaser({1, 1, 1, 1}, {}, {}, 0));
   CHECK(even.scans[0].angle_min_rad == doctest::Approx(-3 * M_PI / 8));
   CHECK(even.scans[0].angle_increment_rad == doctest::Approx(M_PI / 4));
+}
+
+TEST_CASE("CARMEN range_max: the log's no-return cluster, or a given limit") {
+  std::string text;
+  for (int k = 0; k < 20; ++k) text += flaser({1.0, 50.0, 49.9, 10.0, 30.0, 3.0}, {}, {}, k);
+  const Log a = io::parse_carmen("m", text);
+  // 50.0 and 49.9 lie within 1 % of the largest reading: no return.
+  CHECK(a.scans[0].range_max_m == doctest::Approx(49.5));
+  CHECK(a.scans[0].valid == std::vector<std::uint8_t>{1, 0, 0, 1, 1, 1});
+  CHECK(a.info.invalid_beams == 40);
+  io::LogReadOptions o;
+  o.carmen_range_max_m = 81.9;
+  const Log b = io::parse_carmen("m", text, o);
+  CHECK(b.scans[0].range_max_m == doctest::Approx(81.9));
+  CHECK(b.info.invalid_beams == 0);
+  // Without a cluster at the top nothing is invalid.
+  std::string spread;
+  for (int k = 0; k < 2000; ++k) spread += flaser({1.0 + k * 0.01}, {}, {}, k);
+  CHECK(io::parse_carmen("m", spread).info.invalid_beams == 0);
 }
 
 TEST_CASE("CARMEN corrected log: raw odometry increments are recovered from ODOM lines") {
@@ -237,6 +256,10 @@ TEST_CASE("shared data: exact scan and beam counts of every CARMEN log, recovere
     CHECK(log.scans.front().size() == counts.second);
     CHECK(log.reference_poses.size() == counts.first);
     CHECK(log.scan_odometry.size() == counts.first);
+    // Every log writes "no return" as a cluster at its largest reading
+    // (intel: 4,172 beams at 81.83 m).
+    CHECK(log.info.invalid_beams > 0);
+    if (name == "intel") CHECK(log.info.invalid_beams == 4172);
     // README: median gap between the odometry and the corrected increment 2-9 cm.
     std::vector<double> gap;
     for (std::size_t k = 0; k + 1 < log.scans.size(); ++k) {

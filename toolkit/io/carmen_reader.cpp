@@ -59,6 +59,7 @@ class CarmenParser {
   Log finish();
 
  private:
+  void set_range_max(Log& log) const;
   [[noreturn]] void bad(const std::string& type, const std::string& what) const {
     throw InputError(name_, "line " + std::to_string(lineno_) + " (" + type + ")", what);
   }
@@ -101,7 +102,7 @@ class CarmenParser {
     s.angle_increment_rad = float(inc);
     s.angle_min_rad = float(-inc * double(n - 1) / 2.0);
     s.range_min_m = 0.0f;
-    s.range_max_m = float(opt_.carmen_range_max_m);
+    s.range_max_m = 0.0f;  // set in finish() (see carmen_range_max_m)
     const double off = param_double(rear ? "robot_rearlaser_offset" : "robot_frontlaser_offset", 0.0);
     s.mount = rear ? Pose2(-off, 0, M_PI) : Pose2(off, 0, 0);
   }
@@ -167,7 +168,7 @@ class CarmenParser {
     l.scan.angle_min_rad = float(start);
     l.scan.angle_increment_rad = float(res);
     l.scan.range_min_m = 0.0f;
-    l.scan.range_max_m = float(max_range > 0 ? max_range : opt_.carmen_range_max_m);
+    l.scan.range_max_m = float(max_range > 0 ? max_range : 0.0);
     l.scan.mount = l.pose.between(laser);  // laser in the base frame
     lasers_.push_back(std::move(l));
     odom_since_scan_.push_back(false);
@@ -208,6 +209,48 @@ class CarmenParser {
   std::map<std::string, std::size_t> skipped_;
 };
 
+// See LogReadOptions::carmen_range_max_m.
+void CarmenParser::set_range_max(Log& log) const {
+  float limit = float(opt_.carmen_range_max_m);
+  std::string why = "given";
+  if (!(limit > 0)) {
+    float top = 0;
+    std::size_t total = 0;
+    for (const auto& s : log.scans)
+      if (s.range_max_m == 0.0f)
+        for (float r : s.ranges_m)
+          if (std::isfinite(r)) top = std::max(top, r), ++total;
+    std::size_t near_top = 0, below = 0;
+    for (const auto& s : log.scans)
+      if (s.range_max_m == 0.0f)
+        for (float r : s.ranges_m) {
+          if (!std::isfinite(r)) continue;
+          near_top += r >= 0.99f * top ? 1 : 0;
+          below += r >= 0.97f * top && r < 0.99f * top ? 1 : 0;
+        }
+    // A cluster: at least 0.1 % of the beams, and denser than the 2 % band
+    // below it holds per unit of range by a factor of 4 (a spread of real
+    // readings runs up to the top without one).
+    // Only from 8 m up: the SICK codes are 8.19, 50 or 81.91 m, and a short
+    // made log's repeated largest reading is not one.
+    if (total > 0 && top >= 8.0f && double(near_top) >= 0.001 * double(total) && near_top > 2 * below) {
+      limit = 0.99f * top;
+      why = "no-return cluster: " + std::to_string(near_top) + " beams within 1 % of the largest reading " +
+            std::to_string(top) + " m";
+    } else {
+      limit = std::nextafter(std::max(top, 1.0f), 1e30f);
+      why = "just above the largest reading";
+    }
+  }
+  bool used = false;
+  for (auto& s : log.scans)
+    if (s.range_max_m == 0.0f) s.range_max_m = limit, used = true;
+  if (used) {
+    log.info.attributes["carmen_range_max_m"] = std::to_string(limit);
+    log.info.attributes["carmen_range_max_reason"] = why;
+  }
+}
+
 bool same_pose(const Pose2& a, const Pose2& b) {
   return std::abs(a.x_m - b.x_m) < 1e-9 && std::abs(a.y_m - b.y_m) < 1e-9 &&
          std::abs(wrap_angle(a.theta_rad - b.theta_rad)) < 1e-9;
@@ -230,6 +273,7 @@ Log CarmenParser::finish() {
                                                      : "laser odometry fields (raw log)";
   log.scans.reserve(n);
   for (std::size_t k = 0; k < n; ++k) log.scans.push_back(std::move(lasers_[k].scan));
+  set_range_max(log);
   if (corrected) {
     std::size_t missing = 0;
     log.reference_poses.reserve(n);

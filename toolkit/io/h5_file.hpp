@@ -75,6 +75,17 @@ class File {
     return out;
   }
 
+  // Same, into `out` (resized; its storage reused across calls, so a
+  // streaming reader does not allocate per block).
+  template <typename T>
+  void read_rows_into(const std::string& name, std::uint64_t row0, std::uint64_t nrows, std::vector<T>& out) const {
+    std::vector<std::uint64_t> dims = shape(name);
+    std::uint64_t per_row = 1;
+    for (std::size_t i = 1; i < dims.size(); ++i) per_row *= dims[i];
+    out.resize(nrows * per_row);
+    if (nrows > 0) read_raw(name, type_of<T>(), out.data(), row0, nrows);
+  }
+
   // Attributes on a group or dataset ("/" for the root).
   void set_attr(const std::string& object, const std::string& name, double v);
   void set_attr(const std::string& object, const std::string& name, std::int64_t v);

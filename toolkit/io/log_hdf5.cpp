@@ -24,6 +24,10 @@ using u64 = std::uint64_t;
 // Numbers compress well with byte shuffle + deflate; level 4 is close to the
 // best ratio at a fraction of level 9's time.
 const h5::WriteOptions kPacked{{}, 4, true};
+// The per-beam datasets are read in blocks while streaming: 16k-element
+// chunks (64 kB of floats) keep HDF5's chunk buffers below glibc's mmap
+// threshold, so decompressing a chunk costs no page faults.
+const h5::WriteOptions kBeams{{16384}, 4, true};
 // JPEG/PNG bytes are compressed already: deflate would cost time for ~1 %,
 // so image bytes are chunked (1 MiB, so a frame is one or two chunk reads)
 // but not deflated.
@@ -114,8 +118,8 @@ void write_scans(h5::File& f, const Log& log) {
   f.write("/scan/mount", mount, {u64(n), 4}, kPacked);
   f.write("/scan/beam_offset", off, kPacked);
   f.write("/scan/beam_count", count, kPacked);
-  f.write("/scan/ranges_m", ranges, kPacked);
-  f.write("/scan/valid", valid, kPacked);
+  f.write("/scan/ranges_m", ranges, kBeams);
+  f.write("/scan/valid", valid, kBeams);
   if (!log.scan_odometry.empty()) {
     if (log.scan_odometry.size() != n) throw RuntimeError("write_log_hdf5: scan_odometry is not one per scan");
     write_poses(f, "/scan/odometry", log.scan_odometry);
@@ -221,7 +225,7 @@ void write_truth(h5::File& f, const Log& log) {
   f.set_attr("/truth/people", "columns",
              std::string("scan,id,is_target,x_m,y_m,vx_mps,vy_mps,box_x_px,box_y_px,box_w_px,box_h_px,"
                          "visible_fraction"));
-  if (any_owner) f.write("/truth/beam_owner", owner, kPacked);
+  if (any_owner) f.write("/truth/beam_owner", owner, kBeams);
 }
 
 void write_legs(h5::File& f, const Log& log) {
@@ -535,9 +539,10 @@ class Hdf5LogSource : public LogSource {
 
  private:
   // Reads the beams of the next kBlock scans with one hyperslab per dataset:
-  // per-scan HDF5 calls would cost more than the copy itself.
+  // per-scan HDF5 calls would cost more than the copy itself. 512 scans of
+  // 360 beams are ~0.7 MB, a few chunks, and stay in cache while served.
   void load_block() {
-    static constexpr std::size_t kBlock = 2048;
+    static constexpr std::size_t kBlock = 512;
     const std::size_t end = std::min(scans_.n, k_ + kBlock);
     u64 lo = scans_.total_beams, hi = 0;
     for (std::size_t k = k_; k < end; ++k) {
@@ -550,9 +555,9 @@ class Hdf5LogSource : public LogSource {
       valid_.clear();
       owner_.clear();
     } else {
-      ranges_ = f_.read_rows<float>("/scan/ranges_m", lo, hi - lo);
-      valid_ = f_.read_rows<std::uint8_t>("/scan/valid", lo, hi - lo);
-      if (scans_.has_owner) owner_ = f_.read_rows<std::int16_t>("/truth/beam_owner", lo, hi - lo);
+      f_.read_rows_into("/scan/ranges_m", lo, hi - lo, ranges_);
+      f_.read_rows_into("/scan/valid", lo, hi - lo, valid_);
+      if (scans_.has_owner) f_.read_rows_into("/truth/beam_owner", lo, hi - lo, owner_);
     }
     block_beam0_ = lo;
     block_end_ = end;

@@ -15,10 +15,15 @@ struct LogReadOptions {
   // CARMEN: the laser message type to take ("FLASER", "RLASER",
   // "ROBOTLASER1"); empty: the first seen (the scan_topic field doubles).
   std::size_t max_scans = 0;  // 0 = all
-  // CARMEN FLASER/RLASER lines carry no range limit; the SICK LMS reports
-  // 81.91 m (8191 cm) when nothing returns, so readings from 81.9 m are
-  // invalid. ROBOTLASER1 lines give their own.
-  double carmen_range_max_m = 81.9;
+  // CARMEN FLASER/RLASER lines carry no range limit, and each Radish log
+  // writes "no return" as its own near-constant maximum (50, 51.05-51.16,
+  // 81.83, 81.87-81.91 m). 0 = auto: when at least 0.1 % of the beams lie
+  // within 1 % of the log's largest reading (if >= 8 m), over twice as many
+  // as in the 2 % below that band, the cluster is "no return" and
+  // range_max is set at its lower edge (so those beams are invalid); else
+  // range_max is just above the largest reading. A value > 0 fixes it.
+  // ROBOTLASER1 lines give their own.
+  double carmen_range_max_m = 0;
   // DP-SLAM text logs: the SICK at 8.191 m maximum; no stamps in the file, so
   // scans are stamped k * dpslam_period_s.
   double dpslam_range_max_m = 8.191;

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -99,6 +100,22 @@ TextFile read_text_file(const std::string& path, std::uint64_t max_bytes) {
   std::fclose(f);
   if (err) throw InputError(path, "", "read error");
   return text_from_bytes(path, reinterpret_cast<const std::uint8_t*>(raw.data()), raw.size(), max_bytes);
+}
+
+void write_gzip_file(const std::string& path, const std::string& text, int level) {
+  const std::string mode = "wb" + std::to_string(std::clamp(level, 1, 9));
+  gzFile g = gzopen(path.c_str(), mode.c_str());
+  if (!g) throw RuntimeError(path + ": cannot write");
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const unsigned n = unsigned(std::min<std::size_t>(text.size() - done, 1u << 30));
+    if (gzwrite(g, text.data() + done, n) != int(n)) {
+      gzclose(g);
+      throw RuntimeError(path + ": gzip write failed");
+    }
+    done += n;
+  }
+  if (gzclose(g) != Z_OK) throw RuntimeError(path + ": gzip close failed");
 }
 
 }  // namespace tagalong::io

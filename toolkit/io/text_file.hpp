@@ -24,6 +24,9 @@ TextFile read_text_file(const std::string& path, std::uint64_t max_bytes = std::
 TextFile text_from_bytes(const std::string& name, const std::uint8_t* data, std::size_t size,
                          std::uint64_t max_bytes = std::uint64_t(1) << 30);
 
+// Writes `text` gzip-compressed (RuntimeError on failure).
+void write_gzip_file(const std::string& path, const std::string& text, int level = 6);
+
 // Splits one line into whitespace-separated tokens and parses numbers
 // without allocating.
 class Tokens {
