@@ -62,3 +62,12 @@ if(TAGALONG_WITH_ROSBAG)
     message(WARNING "rosbag_storage not found: ROS1 bag reading disabled")
   endif()
 endif()
+
+# libFuzzer build (clang only): io/fuzz/ builds core + io again with coverage
+# instrumentation and ASan, and the fuzz targets on them.
+if(TAGALONG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TAGALONG_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_subdirectory(io/fuzz)
+endif()
