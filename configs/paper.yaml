@@ -21,7 +21,7 @@ hog:
 # one HOG dimension each (Eq. 8). Not given by the paper: bins, eps, weights.
 boost:
   weak: 500            # D, weak learners (the issue's figure)
-  bins: 32             # B bins per dimension, equal width over the training range
+  bins: 16             # B bins per dimension, equal width over the training range (T1 EER 0.147; 32: 0.151, 64: 0.162)
   eps: -1              # <= 0: 1 / number of training samples
   balanced_init: true  # initial weights: half the mass on each class
 

@@ -19,7 +19,7 @@ namespace tagalong {
 
 struct BoostOptions {
   int weak = 500;      // number of weak learners D (Eq. 8); the paper does not say, 500 is the issue's
-  int bins = 32;       // B bins per dimension (our choice)
+  int bins = 16;       // B bins per dimension (our choice: 16 gave T1 EER 0.147 vs 0.151 for 32, 0.162 for 64)
   double eps = -1;     // <= 0: 1 / number of samples (Schapire & Singer's suggested order)
   bool balanced_init = true;  // initial weights give each class half the mass (our choice; S&S use uniform)
   int threads = 1;

@@ -96,7 +96,7 @@ CommandRegistrar reg{
                      "../shared/data/daimler, else an embedded synthetic set");
       sub.add_option("--sets", o->sets, "Training sets, comma-separated")->capture_default_str();
       sub.add_option("--weak", o->weak, "Number of weak learners (default: config boost.weak = 500)");
-      sub.add_option("--bins", o->bins, "Bins per weak learner (default: config boost.bins = 32)");
+      sub.add_option("--bins", o->bins, "Bins per weak learner (default: config boost.bins = 16)");
       sub.add_option("--out", o->out, "Model file (HDF5)")->capture_default_str();
       sub.add_option("--threads", o->threads, "Worker threads (default: all cores)");
       sub.add_option("--seed", o->seed, "Seed of the embedded synthetic set (training itself has no randomness)")

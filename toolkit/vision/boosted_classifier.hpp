@@ -33,7 +33,7 @@ struct BoostedModel {
   static constexpr std::int64_t kFormatVersion = 1;
 
   HogParams hog;
-  int bins = 32;                      // B, bins per weak learner
+  int bins = 16;                      // B, bins per weak learner (the trainer sets it)
   std::vector<std::int32_t> feature;  // per weak learner: HOG dimension
   std::vector<float> lo, inv_width;   // per weak learner: bin edges lo + k / inv_width
   std::vector<float> outputs;         // weak learners x bins: h = 1/2 ln((W+ + eps)/(W- + eps))
