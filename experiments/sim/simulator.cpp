@@ -9,6 +9,7 @@
 #include "experiments/sim/laser_sim.hpp"
 #include "experiments/sim/robot_motion.hpp"
 #include "experiments/sim/trajectory_file.hpp"
+#include "io/map_io.hpp"
 
 namespace tagalong::sim {
 namespace fs = std::filesystem;
@@ -82,10 +83,8 @@ void check_path(const Scenario& s, const SimWorld& w, std::size_t i) {
 
 SimWorld build_sim_world(const Scenario& s, const SimOptions& opt) {
   SimWorld w;
-  if (s.use_map) {
-    throw InputError(s.file, "world.map", "map worlds need io::read_map (not yet on this branch)");
-  }
-  w.world.grid = make_corridor_grid(s.corridor);
+  w.world.grid = s.use_map ? io::read_map(resolve_file(s, opt, s.map_file, "world.map"))
+                            : make_corridor_grid(s.corridor);
   w.world.obstacles = s.obstacles;
   w.world.wall_height_m = s.wall_height_m;
   w.world.wall_material = s.wall_material;
