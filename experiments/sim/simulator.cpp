@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "experiments/sim/camera_render.hpp"
 #include "experiments/sim/laser_sim.hpp"
 #include "experiments/sim/robot_motion.hpp"
 #include "experiments/sim/trajectory_file.hpp"
@@ -156,6 +157,15 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
   std::vector<PersonPose> poses(w.people.size());
   std::vector<std::int16_t> owner;
 
+  std::optional<CameraRenderer> renderer;
+  std::vector<FigureStyle> styles;
+  if (s.camera.enabled) {
+    log.camera = camera_model(s.camera);
+    renderer.emplace(w.world, caster, *log.camera, s.camera.lighting_variation, derive_seed(seed, 3));
+    for (const PersonSpec& p : w.specs) styles.push_back({p.clothes, p.height_m, {}});
+  }
+  double next_frame_s = 0;
+
   log.scans.reserve(n_scans);
   log.truth.reserve(n_scans);
   for (int k = 0; k < n_scans; ++k) {
@@ -201,13 +211,31 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
     std::vector<bool> hit(w.people.size(), false);
     for (auto o : owner)
       if (o >= 0) hit[o] = true;
+    std::vector<int> slot(w.people.size(), -1);  // index into others, or -2 for the target
     for (std::size_t i = 0; i < w.people.size(); ++i) {
       if (!poses[i].exists) continue;
       PersonState st = person_state(int(i), poses[i], rp);
-      if (i == 0) tf.target = st;
-      else {
+      if (i == 0) {
+        tf.target = st;
+        slot[i] = -2;
+      } else {
+        slot[i] = int(tf.others.size());
         tf.others.push_back(st);
         if (hit[i]) tf.other_in_view = true;
+      }
+    }
+    if (renderer) {
+      const std::vector<Billboard> figs = renderer->figures(rp, poses, styles, t);
+      std::vector<PersonState*> states(w.people.size(), nullptr);
+      for (std::size_t i = 0; i < w.people.size(); ++i)
+        if (slot[i] == -2) states[i] = &*tf.target;
+        else if (slot[i] >= 0) states[i] = &tf.others[std::size_t(slot[i])];
+      renderer->boxes(rp, figs, w.people.size(), states);
+      for (const PersonState& o : tf.others)
+        if (o.visible_fraction > 0) tf.other_in_view = true;
+      if (opt.camera && t >= next_frame_s - 1e-9) {
+        log.frames.push_back(encode_frame(renderer->render(rp, figs, poses, styles, t), t, s.camera.jpeg_quality));
+        next_frame_s += 1.0 / s.camera.rate_hz;
       }
     }
     log.truth.push_back(std::move(tf));

@@ -1,6 +1,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
+#include <chrono>
 
 #include <doctest/doctest.h>
 
@@ -48,6 +50,8 @@ TEST_CASE("a suite writes the same files for the same seed whatever the thread c
                                            "vary: {extra_pedestrians_max: 2, duration_scale: 0.4}\n";
   const SuiteSpec suite = load_suite(tmp.file("suite.yaml"));
   const auto a = simulate_suite(suite, 3, tmp.file("one"), 1, "", false);
+  // A second later: nothing in the files may depend on the wall clock.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   const auto b = simulate_suite(suite, 3, tmp.file("two"), 2, "", false);
   REQUIRE(a.size() == 3);
   for (std::size_t i = 0; i < 3; ++i) {

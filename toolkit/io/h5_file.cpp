@@ -122,7 +122,11 @@ void File::create_group(const std::string& group) {
   if (exists(group)) return;
   Plist lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl, 1);
-  const hid_t g = H5Gcreate2(id_, group.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  // No creation/modification times in object headers: the same content must
+  // give byte-identical files (the simulator's seeded datasets rely on it).
+  Plist gcpl(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_obj_track_times(gcpl, 0);
+  const hid_t g = H5Gcreate2(id_, group.c_str(), lcpl, gcpl, H5P_DEFAULT);
   if (g < 0) fail(group, "cannot create group");
   H5Gclose(g);
 }
@@ -134,6 +138,7 @@ void File::write_raw(const std::string& name, Type t, const void* data, const st
   Plist lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl, 1);
   Plist dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(dcpl, 0);  // byte-identical files for identical content
   std::uint64_t total = 1;
   for (auto d : dims) total *= d;
   if ((!opt.chunk.empty() || opt.deflate_level > 0) && total > 0) {

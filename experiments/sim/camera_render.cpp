@@ -1,0 +1,311 @@
+#include "experiments/sim/camera_render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace tagalong::sim {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct View {
+  double cx_w, cy_w, fx, fy, rx, ry, zc;  // camera position, forward and right axes, height
+  double depth(double x, double y) const { return (x - cx_w) * fx + (y - cy_w) * fy; }
+  double lateral(double x, double y) const { return (x - cx_w) * rx + (y - cy_w) * ry; }
+};
+
+View view_of(const Pose2& robot, const CameraModel& cam) {
+  const CameraMount& m = cam.mount();
+  const Pose2 c = robot * Pose2(m.x_m, m.y_m, m.yaw_rad);
+  // Camera x (right) is base -y: right = (sin, -cos) of the heading.
+  return {c.x_m, c.y_m, std::cos(c.theta_rad), std::sin(c.theta_rad), std::sin(c.theta_rad),
+          -std::cos(c.theta_rad), m.z_m};
+}
+
+inline std::uint8_t sat8(double v) { return std::uint8_t(std::clamp(v, 0.0, 255.0)); }
+}  // namespace
+
+CameraModel camera_model(const CameraSpec& s) {
+  CameraMount m;
+  m.x_m = s.x_m;
+  m.y_m = s.y_m;
+  m.z_m = s.z_m;
+  m.yaw_rad = s.yaw_rad;
+  return CameraModel(CameraModel::from_fov(s.width_px, s.height_px, s.hfov_rad), m);
+}
+
+CameraRenderer::CameraRenderer(const World& world, const GridRayCaster& grid, const CameraModel& cam,
+                               double lighting_variation, std::uint64_t seed)
+    : world_(world), grid_(grid), cam_(cam), lighting_(lighting_variation) {
+  cv::RNG rng(seed);
+  lamp_phase_ = rng.uniform(0.0, 3.0);
+  noise_.create(256, 256, CV_32F);
+  rng.fill(noise_, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::GaussianBlur(noise_, noise_, cv::Size(0, 0), 2.0, 2.0, cv::BORDER_REFLECT);
+  cv::Mat fine(256, 256, CV_32F);
+  rng.fill(fine, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(noise_, mean, sd);
+  noise_ = 1.0 + 0.08 * (noise_ - mean[0]) / std::max(sd[0], 1e-9) + 0.03 * fine;
+}
+
+double CameraRenderer::light(double x, double y) const {
+  // Ceiling lamps every 3 m along x (and y, for maps that are not corridors).
+  const double l = 0.5 * (1 - std::cos(2 * M_PI * (x + lamp_phase_) / 3.0)) * 0.7 +
+                   0.5 * (1 - std::cos(2 * M_PI * (y + lamp_phase_) / 3.0)) * 0.3;
+  return 1.0 - lighting_ * l;
+}
+
+void CameraRenderer::columns(const Pose2& robot, std::vector<Column>& cols) const {
+  const CameraIntrinsics& k = cam_.intrinsics();
+  const View v = view_of(robot, cam_);
+  cols.resize(k.width_px);
+  for (int u = 0; u < k.width_px; ++u) {
+    const double xn = (u - k.cx_px) / k.fx_px;
+    double dx = v.fx + xn * v.rx, dy = v.fy + xn * v.ry;
+    const double n = std::hypot(dx, dy);
+    dx /= n;
+    dy /= n;
+    const GridHit h = grid_.cast(v.cx_w, v.cy_w, dx, dy, 60.0);
+    Column& c = cols[u];
+    if (!h.hit) {
+      c = {kInf, 0, 0, false};
+      continue;
+    }
+    const double hx = v.cx_w + h.t_m * dx, hy = v.cy_w + h.t_m * dy;
+    c.depth_m = std::max(h.t_m / n, 1e-3);  // horizontal distance -> depth along the optical axis
+    c.x_face = h.x_face;
+    c.tex_u_m = h.x_face ? hy : hx;
+    c.hit_x_m = hx;
+  }
+}
+
+std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::vector<PersonPose>& people,
+                                               const std::vector<FigureStyle>& styles, double t_s) const {
+  const CameraIntrinsics& k = cam_.intrinsics();
+  const View v = view_of(robot, cam_);
+  std::vector<Billboard> out;
+  auto add = [&](double x, double y, double width, double z0, double z1, Rgb col, bool ell, int owner, int part,
+                 double depth_bias) {
+    const double d = v.depth(x, y) - depth_bias;
+    if (d < 0.15) return;
+    const double uc = k.cx_px + k.fx_px * v.lateral(x, y) / d;
+    const double hw = 0.5 * k.fx_px * width / d;
+    Billboard b{d, uc - hw, uc + hw, k.cy_px + k.fy_px * (v.zc - z1) / d, k.cy_px + k.fy_px * (v.zc - z0) / d,
+                col, ell, owner, part};
+    if (b.u1 < 0 || b.u0 > k.width_px || b.v1 < 0 || b.v0 > k.height_px) return;
+    out.push_back(b);
+  };
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    const PersonPose& p = people[i];
+    if (!p.exists) continue;
+    const FigureStyle& st = styles[i];
+    const double H = st.height_m;
+    const Clothes& c = st.clothes;
+    // Proportions of an adult: legs to 47 %, torso to 82 %, head above.
+    for (const auto& leg : p.legs_m) add(leg.x(), leg.y(), 0.13, 0.0, 0.47 * H, c.trousers, false, int(i), 0, 0);
+    add(p.pos_m.x(), p.pos_m.y(), 0.26 * H, 0.45 * H, 0.82 * H, c.shirt, false, int(i), 1, 0);
+    add(p.pos_m.x(), p.pos_m.y(), 0.085 * H, 0.80 * H, 0.87 * H, c.skin, false, int(i), 2, 0);  // neck
+    add(p.pos_m.x(), p.pos_m.y(), 0.095 * H, 0.86 * H, H, c.skin, true, int(i), 2, 0.0001);
+    add(p.pos_m.x(), p.pos_m.y(), 0.10 * H, 0.95 * H, H, c.hair, true, int(i), 2, 0.0002);
+  }
+  for (const Obstacle& o : world_.obstacles) {
+    if (!o.present(t_s)) continue;
+    if (o.shape == Obstacle::Shape::Cylinder) {
+      add(o.x_m, o.y_m, 2 * o.radius_m, 0, o.height_m, o.colour, false, -1, 3, o.radius_m);
+      continue;
+    }
+    // A box shows its footprint's extent across the view, at its front depth.
+    const double cs = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
+    double umin = kInf, umax = -kInf, dmin = kInf;
+    for (int q = 0; q < 4; ++q) {
+      const double ax = (q & 1 ? 0.5 : -0.5) * o.size_x_m, ay = (q & 2 ? 0.5 : -0.5) * o.size_y_m;
+      const double x = o.x_m + cs * ax - sn * ay, y = o.y_m + sn * ax + cs * ay;
+      const double d = v.depth(x, y);
+      if (d < 0.15) continue;
+      const double u = k.cx_px + k.fx_px * v.lateral(x, y) / d;
+      umin = std::min(umin, u);
+      umax = std::max(umax, u);
+      dmin = std::min(dmin, d);
+    }
+    if (!(dmin < kInf)) continue;
+    Billboard b{dmin, umin, umax, k.cy_px + k.fy_px * (v.zc - o.height_m) / dmin, k.cy_px + k.fy_px * v.zc / dmin,
+                o.colour, false, -1, 3};
+    if (b.u1 < 0 || b.u0 > k.width_px || b.v1 < 0 || b.v0 > k.height_px) continue;
+    out.push_back(b);
+  }
+  // Painter's order: far first.
+  std::stable_sort(out.begin(), out.end(), [](const Billboard& a, const Billboard& b) { return a.depth_m > b.depth_m; });
+  return out;
+}
+
+namespace {
+// Calls f(u, v) for every pixel of the billboard inside the image.
+template <typename F>
+void raster(const Billboard& b, int W, int H, F&& f) {
+  const int u0 = std::max(0, int(std::ceil(b.u0 - 0.5))), u1 = std::min(W - 1, int(std::floor(b.u1 - 0.5)));
+  const int v0 = std::max(0, int(std::ceil(b.v0 - 0.5))), v1 = std::min(H - 1, int(std::floor(b.v1 - 0.5)));
+  const double uc = 0.5 * (b.u0 + b.u1), vc = 0.5 * (b.v0 + b.v1);
+  const double au = std::max(0.5 * (b.u1 - b.u0), 1e-9), av = std::max(0.5 * (b.v1 - b.v0), 1e-9);
+  for (int v = v0; v <= v1; ++v) {
+    int a = u0, z = u1;
+    if (b.ellipse) {
+      const double dv = (v + 0.5 - vc) / av;
+      if (dv * dv >= 1) continue;
+      const double half = au * std::sqrt(1 - dv * dv);
+      a = std::max(a, int(std::ceil(uc - half - 0.5)));
+      z = std::min(z, int(std::floor(uc + half - 0.5)));
+    }
+    for (int u = a; u <= z; ++u) f(u, v);
+  }
+}
+}  // namespace
+
+void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& figs, std::size_t n_people,
+                           std::vector<PersonState*>& states) const {
+  const int W = cam_.intrinsics().width_px, H = cam_.intrinsics().height_px;
+  thread_local std::vector<Column> cols;
+  columns(robot, cols);
+  thread_local cv::Mat ids;
+  ids.create(H, W, CV_16S);
+  ids.setTo(-1);
+  std::vector<double> total(n_people, 0), visible(n_people, 0);
+  std::vector<cv::Rect2d> box(n_people);
+  std::vector<bool> any(n_people, false);
+  for (const Billboard& b : figs) {
+    const short id = short(b.owner >= 0 ? b.owner : -2);
+    raster(b, W, H, [&](int u, int v) {
+      if (b.depth_m < cols[u].depth_m) ids.at<short>(v, u) = id;
+    });
+    if (b.owner < 0) continue;
+    const int o = b.owner;
+    const cv::Rect2d r(b.u0, b.v0, b.u1 - b.u0, b.v1 - b.v0);
+    box[o] = any[o] ? (box[o] | r) : r;
+    any[o] = true;
+  }
+  // Each person's own pixels, as if nothing else were there (its parts overlap).
+  for (std::size_t p = 0; p < n_people; ++p) {
+    if (!any[p]) continue;
+    const cv::Rect clip = cv::Rect(cv::Point(int(std::floor(box[p].x)), int(std::floor(box[p].y))),
+                                   cv::Point(int(std::ceil(box[p].x + box[p].width)) + 1,
+                                             int(std::ceil(box[p].y + box[p].height)) + 1)) &
+                          cv::Rect(0, 0, W, H);
+    if (clip.empty()) continue;
+    cv::Mat own = cv::Mat::zeros(clip.size(), CV_8U);
+    for (const Billboard& b : figs)
+      if (b.owner == int(p)) raster(b, W, H, [&](int u, int v) {
+          if (clip.contains({u, v})) own.at<std::uint8_t>(v - clip.y, u - clip.x) = 1;
+        });
+    total[p] = cv::countNonZero(own);
+    visible[p] = cv::countNonZero(ids(clip) == short(p));
+  }
+  for (std::size_t p = 0; p < n_people && p < states.size(); ++p) {
+    PersonState* s = states[p];
+    if (!s) continue;
+    s->box_x_px = s->box_y_px = s->box_w_px = s->box_h_px = 0;
+    s->visible_fraction = 0;
+    if (!any[p] || total[p] <= 0 || visible[p] <= 0) continue;
+    const cv::Rect2d r = box[p] & cv::Rect2d(0, 0, W, H);
+    s->box_x_px = float(r.x);
+    s->box_y_px = float(r.y);
+    s->box_w_px = float(r.width);
+    s->box_h_px = float(r.height);
+    s->visible_fraction = float(visible[p] / total[p]);
+  }
+}
+
+cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>& figs,
+                               const std::vector<PersonPose>& people, const std::vector<FigureStyle>& styles,
+                               double t_s) const {
+  (void)t_s;
+  const CameraIntrinsics& k = cam_.intrinsics();
+  const int W = k.width_px, H = k.height_px;
+  const View view = view_of(robot, cam_);
+  thread_local std::vector<Column> cols;
+  columns(robot, cols);
+  cv::Mat img(H, W, CV_8UC3);
+  const Rgb wc = world_.wall_colour, fc = world_.floor_colour;
+  const bool metal = world_.wall_material == "metal";
+  const double Hw = world_.wall_height_m;
+  std::vector<double> xn(W);
+  for (int u = 0; u < W; ++u) xn[u] = (u - k.cx_px) / k.fx_px;
+  for (int v = 0; v < H; ++v) {
+    auto* row = img.ptr<cv::Vec3b>(v);
+    const double dy = (v - k.cy_px) / k.fy_px;  // > 0 below the horizon
+    const double floor_depth = dy > 1e-9 ? view.zc / dy : kInf;
+    const double ceil_depth = dy < -1e-9 ? (Hw - view.zc) / -dy : kInf;
+    for (int u = 0; u < W; ++u) {
+      const Column& c = cols[u];
+      if (c.depth_m < floor_depth && c.depth_m < ceil_depth) {
+        // Wall: texture by position along the face and height.
+        const double z = view.zc - dy * c.depth_m;
+        const int tu = int(c.tex_u_m * 80.0) & 255, tv = int(z * 80.0) & 255;
+        double g = noise_.at<float>(tv, tu);
+        if (metal) {
+          const double seam = std::fmod(c.tex_u_m + 100.0, 1.2);
+          if (seam < 0.02) g *= 0.6;
+          g *= 0.95 + 0.05 * std::cos(z * 40.0);
+        } else if (std::fmod(z, 0.6) < 0.01) {
+          g *= 0.8;
+        }
+        if (z < 0.1) g *= 0.55;  // skirting board
+        const double shade = (c.x_face ? 0.85 : 1.0) * light(c.hit_x_m, 0) * g / (1 + 0.03 * c.depth_m);
+        row[u] = cv::Vec3b(sat8(wc.b * shade), sat8(wc.g * shade), sat8(wc.r * shade));
+      } else if (floor_depth < ceil_depth) {
+        // Floor: vinyl tiles of 0.4 m in two tones with grout lines.
+        const double x = view.cx_w + floor_depth * (view.fx + xn[u] * view.rx);
+        const double y = view.cy_w + floor_depth * (view.fy + xn[u] * view.ry);
+        const double fx = x / 0.4, fy = y / 0.4;
+        const long ix = long(std::floor(fx)), iy = long(std::floor(fy));
+        double g = ((ix + iy) & 1) ? 1.0 : 0.9;
+        if (fx - ix < 0.025 || fy - iy < 0.025) g *= 0.75;
+        g *= noise_.at<float>(int(y * 60.0) & 255, int(x * 60.0) & 255);
+        const double shade = light(x, y) * g / (1 + 0.05 * floor_depth);
+        row[u] = cv::Vec3b(sat8(fc.b * shade), sat8(fc.g * shade), sat8(fc.r * shade));
+      } else {
+        const double x = view.cx_w + ceil_depth * (view.fx + xn[u] * view.rx);
+        const double y = view.cy_w + ceil_depth * (view.fy + xn[u] * view.ry);
+        const double shade = std::min(1.25, light(x, y) * 1.1 + 0.3 * std::exp(-std::pow(std::fmod(x + 300, 3.0) - 1.5, 2) * 20));
+        const double base = 215 * shade / (1 + 0.03 * ceil_depth);
+        row[u] = cv::Vec3b(sat8(base), sat8(base), sat8(base * 0.97));
+      }
+    }
+  }
+  for (const Billboard& b : figs) {
+    const double uc = 0.5 * (b.u0 + b.u1), hw = std::max(0.5 * (b.u1 - b.u0), 1e-9);
+    const double vh = std::max(b.v1 - b.v0, 1e-9);
+    // Lighting at the figure; cylinder-like shading across it; cloth texture.
+    const double lx = view.cx_w + b.depth_m * view.fx, ly = view.cy_w + b.depth_m * view.fy;
+    const double base = light(lx, ly) / (1 + 0.03 * b.depth_m);
+    const double scale = 256.0 / std::max(hw * 2, 8.0);
+    raster(b, W, H, [&](int u, int v) {
+      if (b.depth_m >= cols[u].depth_m) return;
+      const double e = (u + 0.5 - uc) / hw;
+      double s = base * (1.0 - 0.35 * e * e);
+      if (b.part == 1) s *= 1.05 - 0.15 * (v - b.v0) / vh;  // light from above
+      if (b.part == 3) s *= 0.95 + 0.1 * (v - b.v0) / vh;
+      s *= noise_.at<float>(int((v - b.v0) * scale) & 255, int((u - b.u0) * scale) & 255);
+      img.at<cv::Vec3b>(v, u) = cv::Vec3b(sat8(b.colour.b * s), sat8(b.colour.g * s), sat8(b.colour.r * s));
+    });
+  }
+  (void)people;
+  (void)styles;
+  return img;
+}
+
+CameraFrame encode_frame(const cv::Mat& bgr, double stamp_s, int quality) {
+  CameraFrame f;
+  f.stamp_s = stamp_s;
+  f.encoding = "jpeg";
+  f.width_px = bgr.cols;
+  f.height_px = bgr.rows;
+  std::vector<uchar> buf;
+  cv::imencode(".jpg", bgr, buf, {cv::IMWRITE_JPEG_QUALITY, quality});
+  f.data.assign(buf.begin(), buf.end());
+  return f;
+}
+
+}  // namespace tagalong::sim

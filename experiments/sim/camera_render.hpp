@@ -1,0 +1,82 @@
+#pragma once
+// The simulated camera: a level pinhole camera (core CameraModel, pitch and
+// roll zero) that renders floor, walls and ceiling by casting one ray per
+// image column through the grid (textured, with lamps along the corridor and
+// distance falloff), then obstacles and people as upright figures in
+// painter's order (far to near), clipped per column by the wall depth. The
+// same figure geometry gives the truth boxes and visible fractions.
+#include <cstdint>
+#include <vector>
+#include <opencv2/core.hpp>
+
+#include "core/camera_model.hpp"
+#include "core/log.hpp"
+#include "core/pose2.hpp"
+#include "experiments/sim/person_motion.hpp"
+#include "experiments/sim/ray_caster.hpp"
+#include "experiments/sim/scenario.hpp"
+#include "experiments/sim/world.hpp"
+
+namespace tagalong::sim {
+
+// How one person looks: procedural clothes, or a real cut-out (BGRA, alpha =
+// person mask) drawn over the figure's box.
+struct FigureStyle {
+  Clothes clothes;
+  double height_m = 1.7;
+  cv::Mat cutout;  // empty = procedural
+};
+
+// One upright, camera-facing rectangle (or ellipse) of a figure.
+struct Billboard {
+  double depth_m;               // along the optical axis
+  double u0, u1, v0, v1;        // pixel extent (unclipped)
+  Rgb colour;
+  bool ellipse = false;
+  int owner;                    // person id, or -1 for obstacles
+  int part = 0;                 // 0 leg, 1 torso, 2 head, 3 obstacle
+};
+
+CameraModel camera_model(const CameraSpec& spec);
+
+class CameraRenderer {
+ public:
+  CameraRenderer(const World& world, const GridRayCaster& grid, const CameraModel& cam,
+                 double lighting_variation, std::uint64_t seed);
+
+  // The billboards of every person and obstacle in front of the camera.
+  std::vector<Billboard> figures(const Pose2& robot_world, const std::vector<PersonPose>& people,
+                                 const std::vector<FigureStyle>& styles, double t_s) const;
+  // Per person: image box (clipped to the image; w = 0 when out of view) and
+  // the share of its in-image pixels that nothing nearer hides.
+  void boxes(const Pose2& robot_world, const std::vector<Billboard>& figs, std::size_t n_people,
+             std::vector<PersonState*>& states) const;
+  // The picture (BGR).
+  cv::Mat render(const Pose2& robot_world, const std::vector<Billboard>& figs,
+                 const std::vector<PersonPose>& people, const std::vector<FigureStyle>& styles,
+                 double t_s) const;
+
+  const CameraModel& camera() const { return cam_; }
+
+ private:
+  struct Column {
+    double depth_m;  // wall depth along the optical axis (inf = none)
+    double tex_u_m;  // position along the wall face
+    double hit_x_m;  // world x of the hit (for lighting)
+    bool x_face;
+  };
+  void columns(const Pose2& robot_world, std::vector<Column>& cols) const;
+  double light(double x_m, double y_m) const;
+
+  const World& world_;
+  const GridRayCaster& grid_;
+  CameraModel cam_;
+  double lighting_;
+  double lamp_phase_;
+  cv::Mat noise_;  // 256 x 256 CV_32F texture around 1.0
+};
+
+// Encodes a BGR picture as a JPEG CameraFrame.
+CameraFrame encode_frame(const cv::Mat& bgr, double stamp_s, int quality);
+
+}  // namespace tagalong::sim
