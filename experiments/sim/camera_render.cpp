@@ -26,6 +26,13 @@ View view_of(const Pose2& robot, const CameraModel& cam) {
 }
 
 inline std::uint8_t sat8(double v) { return std::uint8_t(std::clamp(v, 0.0, 255.0)); }
+inline std::uint8_t sat8f(float v) { return std::uint8_t(std::min(v, 255.0f)); }  // v >= 0 here
+
+constexpr int kLut = 1024;
+constexpr double kLampPeriod_m = 3.0;
+inline int lut_index(double x_m, double phase_m) {
+  return int((x_m + phase_m) * (kLut / kLampPeriod_m) + kLut * 1e5) & (kLut - 1);
+}
 }  // namespace
 
 CameraModel camera_model(const CameraSpec& s) {
@@ -50,17 +57,44 @@ CameraRenderer::CameraRenderer(const World& world, const GridRayCaster& grid, co
   cv::Scalar mean, sd;
   cv::meanStdDev(noise_, mean, sd);
   noise_ = 1.0 + 0.08 * (noise_ - mean[0]) / std::max(sd[0], 1e-9) + 0.03 * fine;
+  // Bytes (64 kB stay in cache) through a 256-entry table back to 0.7..1.3.
+  noise_.convertTo(noise8_, CV_8U, 255.0 / 0.6, -0.7 * 255.0 / 0.6);
+  for (int i = 0; i < 256; ++i) noise_lut_[i] = float(0.7 + 0.6 * i / 255.0);
+  light_x_.resize(kLut);
+  light_y_.resize(kLut);
+  lamp_.resize(kLut);
+  for (int i = 0; i < kLut; ++i) {
+    const double x = kLampPeriod_m * i / kLut;  // position within a lamp period
+    const double c = 0.5 * (1 - std::cos(2 * M_PI * x / kLampPeriod_m));
+    light_x_[i] = float(0.7 * c);
+    light_y_[i] = float(0.3 * c);
+    lamp_[i] = float(0.3 * std::exp(-std::pow(x - 1.5, 2) * 20));  // the lamp itself, on the ceiling
+  }
 }
 
-double CameraRenderer::light(double x, double y) const {
-  // Ceiling lamps every 3 m along x (and y, for maps that are not corridors).
-  const double l = 0.5 * (1 - std::cos(2 * M_PI * (x + lamp_phase_) / 3.0)) * 0.7 +
-                   0.5 * (1 - std::cos(2 * M_PI * (y + lamp_phase_) / 3.0)) * 0.3;
-  return 1.0 - lighting_ * l;
+float CameraRenderer::light(double x, double y) const {
+  // Ceiling lamps every 3 m along x (and y, for maps that are not corridors);
+  // tabulated, as it is looked up for every floor pixel.
+  return 1.0f - float(lighting_) * (light_x_[lut_index(x, lamp_phase_)] + light_y_[lut_index(y, lamp_phase_)]);
 }
+
+float CameraRenderer::lamp(double x) const { return lamp_[lut_index(x, lamp_phase_)]; }
 
 void CameraRenderer::columns(const Pose2& robot, std::vector<Column>& cols) const {
-  const CameraIntrinsics& k = cam_.intrinsics();
+  // boxes() and render() of one frame share the walls: cast once per pose.
+  if (cache_valid_ && cache_pose_.x_m == robot.x_m && cache_pose_.y_m == robot.y_m &&
+      cache_pose_.theta_rad == robot.theta_rad) {
+    cols = cache_;
+    return;
+  }
+  columns_uncached(robot, cols, cam_.intrinsics());
+  cache_ = cols;
+  cache_pose_ = robot;
+  cache_valid_ = true;
+}
+
+void CameraRenderer::columns_uncached(const Pose2& robot, std::vector<Column>& cols,
+                                      const CameraIntrinsics& k) const {
   const View v = view_of(robot, cam_);
   cols.resize(k.width_px);
   for (int u = 0; u < k.width_px; ++u) {
@@ -226,54 +260,84 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
   const View view = view_of(robot, cam_);
   thread_local std::vector<Column> cols;
   columns(robot, cols);
-  cv::Mat img(H, W, CV_8UC3);
+  // Floor, walls and ceiling are smooth: rendered at half resolution and
+  // scaled up (bilinear), which halves the frame time; figures are drawn
+  // at full resolution on top, clipped by the full-resolution wall depth.
+  CameraIntrinsics kh = k;
+  kh.width_px = (W + 1) / 2;
+  kh.height_px = (H + 1) / 2;
+  kh.fx_px = 0.5 * k.fx_px;
+  kh.fy_px = 0.5 * k.fy_px;
+  kh.cx_px = 0.5 * (k.cx_px + 0.5) - 0.5;
+  kh.cy_px = 0.5 * (k.cy_px + 0.5) - 0.5;
+  thread_local std::vector<Column> half_cols;
+  columns_uncached(robot, half_cols, kh);
+  thread_local cv::Mat bg;
+  bg.create(kh.height_px, kh.width_px, CV_8UC3);
+  auto background = [&](const CameraIntrinsics& k, int W, int H, const std::vector<Column>& cols, cv::Mat& img) {
   const Rgb wc = world_.wall_colour, fc = world_.floor_colour;
   const bool metal = world_.wall_material == "metal";
   const double Hw = world_.wall_height_m;
-  std::vector<double> xn(W);
-  for (int u = 0; u < W; ++u) xn[u] = (u - k.cx_px) / k.fx_px;
+  // Per column: the wall's shade, texture column and seam (metal panels).
+  thread_local std::vector<float> xn, col_shade;
+  thread_local std::vector<int> col_tu;
+  xn.resize(W);
+  col_shade.resize(W);
+  col_tu.resize(W);
+  for (int u = 0; u < W; ++u) {
+    xn[u] = float((u - k.cx_px) / k.fx_px);
+    const Column& c = cols[u];
+    if (!(c.depth_m < kInf)) continue;
+    const bool seam = metal && std::fmod(c.tex_u_m + 1200.0, 1.2) < 0.02;
+    col_shade[u] = float((c.x_face ? 0.85 : 1.0) * light(c.hit_x_m, 0) * (seam ? 0.6 : 1.0) / (1 + 0.03 * c.depth_m));
+    col_tu[u] = int(c.tex_u_m * 80.0 + 8e6) & 255;
+  }
+  const std::uint8_t* noise8 = noise8_.ptr<std::uint8_t>(0);
+  const float* nl = noise_lut_;
   for (int v = 0; v < H; ++v) {
     auto* row = img.ptr<cv::Vec3b>(v);
     const double dy = (v - k.cy_px) / k.fy_px;  // > 0 below the horizon
     const double floor_depth = dy > 1e-9 ? view.zc / dy : kInf;
     const double ceil_depth = dy < -1e-9 ? (Hw - view.zc) / -dy : kInf;
+    const double plane = std::min(floor_depth, ceil_depth);
+    const bool is_floor = floor_depth < ceil_depth;
+    // Floor/ceiling point of this row: p = a + xn * b (linear along the row).
+    const float ax = float(view.cx_w + plane * view.fx), bx = float(plane * view.rx);
+    const float ay = float(view.cy_w + plane * view.fy), by = float(plane * view.ry);
+    const float atten = float(1.0 / (1 + (is_floor ? 0.05 : 0.03) * plane));
     for (int u = 0; u < W; ++u) {
       const Column& c = cols[u];
-      if (c.depth_m < floor_depth && c.depth_m < ceil_depth) {
+      if (c.depth_m < plane) {
         // Wall: texture by position along the face and height.
         const double z = view.zc - dy * c.depth_m;
-        const int tu = int(c.tex_u_m * 80.0) & 255, tv = int(z * 80.0) & 255;
-        double g = noise_.at<float>(tv, tu);
-        if (metal) {
-          const double seam = std::fmod(c.tex_u_m + 100.0, 1.2);
-          if (seam < 0.02) g *= 0.6;
-          g *= 0.95 + 0.05 * std::cos(z * 40.0);
-        } else if (std::fmod(z, 0.6) < 0.01) {
-          g *= 0.8;
-        }
-        if (z < 0.1) g *= 0.55;  // skirting board
-        const double shade = (c.x_face ? 0.85 : 1.0) * light(c.hit_x_m, 0) * g / (1 + 0.03 * c.depth_m);
-        row[u] = cv::Vec3b(sat8(wc.b * shade), sat8(wc.g * shade), sat8(wc.r * shade));
-      } else if (floor_depth < ceil_depth) {
-        // Floor: vinyl tiles of 0.4 m in two tones with grout lines.
-        const double x = view.cx_w + floor_depth * (view.fx + xn[u] * view.rx);
-        const double y = view.cy_w + floor_depth * (view.fy + xn[u] * view.ry);
-        const double fx = x / 0.4, fy = y / 0.4;
-        const long ix = long(std::floor(fx)), iy = long(std::floor(fy));
-        double g = ((ix + iy) & 1) ? 1.0 : 0.9;
-        if (fx - ix < 0.025 || fy - iy < 0.025) g *= 0.75;
-        g *= noise_.at<float>(int(y * 60.0) & 255, int(x * 60.0) & 255);
-        const double shade = light(x, y) * g / (1 + 0.05 * floor_depth);
-        row[u] = cv::Vec3b(sat8(fc.b * shade), sat8(fc.g * shade), sat8(fc.r * shade));
+        float g = nl[noise8[((int(z * 80.0 + 8e6) & 255) << 8) | col_tu[u]]];
+        if (metal) g *= 0.95f + 0.05f * float((int(z * 40.0 + 8e6) & 7) < 4);
+        else if (int(z * 100.0 + 6e6) % 60 == 0) g *= 0.8f;  // concrete courses every 0.6 m
+        if (z < 0.1) g *= 0.55f;                           // skirting board
+        const float sh = col_shade[u] * g;
+        row[u] = cv::Vec3b(sat8f(wc.b * sh), sat8f(wc.g * sh), sat8f(wc.r * sh));
+        continue;
+      }
+      const float x = ax + xn[u] * bx, y = ay + xn[u] * by;
+      if (is_floor) {
+        // Vinyl tiles of 0.4 m in two tones with grout lines.
+        const float tx = x * 2.5f + 1e5f, ty = y * 2.5f + 1e5f;
+        const int ix = int(tx), iy = int(ty);
+        float g = ((ix + iy) & 1) ? 1.0f : 0.9f;
+        if (tx - float(ix) < 0.025f || ty - float(iy) < 0.025f) g *= 0.75f;
+        g *= nl[noise8[((int(y * 60.0f + 6e5f) & 255) << 8) | (int(x * 60.0f + 6e5f) & 255)]];
+        const float sh = light(x, y) * g * atten;
+        row[u] = cv::Vec3b(sat8f(fc.b * sh), sat8f(fc.g * sh), sat8f(fc.r * sh));
       } else {
-        const double x = view.cx_w + ceil_depth * (view.fx + xn[u] * view.rx);
-        const double y = view.cy_w + ceil_depth * (view.fy + xn[u] * view.ry);
-        const double shade = std::min(1.25, light(x, y) * 1.1 + 0.3 * std::exp(-std::pow(std::fmod(x + 300, 3.0) - 1.5, 2) * 20));
-        const double base = 215 * shade / (1 + 0.03 * ceil_depth);
-        row[u] = cv::Vec3b(sat8(base), sat8(base), sat8(base * 0.97));
+        const float sh = std::min(1.25f, light(x, y) * 1.1f + lamp(x)) * atten;
+        row[u] = cv::Vec3b(sat8f(215 * sh), sat8f(215 * sh), sat8f(209 * sh));
       }
     }
   }
+  };
+  background(kh, kh.width_px, kh.height_px, half_cols, bg);
+  cv::Mat img;
+  cv::resize(bg, img, cv::Size(W, H), 0, 0, cv::INTER_LINEAR);
   for (const Billboard& b : figs) {
     const double uc = 0.5 * (b.u0 + b.u1), hw = std::max(0.5 * (b.u1 - b.u0), 1e-9);
     const double vh = std::max(b.v1 - b.v0, 1e-9);
@@ -287,7 +351,7 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
       double s = base * (1.0 - 0.35 * e * e);
       if (b.part == 1) s *= 1.05 - 0.15 * (v - b.v0) / vh;  // light from above
       if (b.part == 3) s *= 0.95 + 0.1 * (v - b.v0) / vh;
-      s *= noise_.at<float>(int((v - b.v0) * scale) & 255, int((u - b.u0) * scale) & 255);
+      s *= noise_lut_[noise8_.at<std::uint8_t>(int((v - b.v0) * scale) & 255, int((u - b.u0) * scale) & 255)];
       img.at<cv::Vec3b>(v, u) = cv::Vec3b(sat8(b.colour.b * s), sat8(b.colour.g * s), sat8(b.colour.r * s));
     });
   }

@@ -66,14 +66,23 @@ class CameraRenderer {
     bool x_face;
   };
   void columns(const Pose2& robot_world, std::vector<Column>& cols) const;
-  double light(double x_m, double y_m) const;
+  void columns_uncached(const Pose2& robot_world, std::vector<Column>& cols, const CameraIntrinsics& k) const;
+  // One renderer serves one run on one thread; the cache is not shared.
+  mutable std::vector<Column> cache_;
+  mutable Pose2 cache_pose_;
+  mutable bool cache_valid_ = false;
+  float light(double x_m, double y_m) const;  // 1 - variation at the darkest, 1 under a lamp... and between
+  float lamp(double x_m) const;
 
   const World& world_;
   const GridRayCaster& grid_;
   CameraModel cam_;
   double lighting_;
   double lamp_phase_;
-  cv::Mat noise_;  // 256 x 256 CV_32F texture around 1.0
+  cv::Mat noise_;   // 256 x 256 CV_32F texture around 1.0
+  cv::Mat noise8_;  // the same as bytes
+  float noise_lut_[256];
+  std::vector<float> light_x_, light_y_, lamp_;  // one lamp period, tabulated
 };
 
 // Encodes a BGR picture as a JPEG CameraFrame.

@@ -1,6 +1,7 @@
 #pragma once
 // Exact 2-D ray casting: Amanatides-Woo traversal of the occupancy grid (the
-// walls are the occupied cell squares) plus analytic circles (legs, bins) and
+// walls are the occupied cell squares), skipping open space by jumps of the
+// precomputed Chebyshev distance to the nearest wall (cv::distanceTransform), plus analytic circles (legs, bins) and
 // oriented boxes. A scan first walks the grid for every beam, then each
 // circle/box updates only the beams inside its angular extent, so people and
 // obstacles cost almost nothing per beam.
@@ -40,6 +41,7 @@ class GridRayCaster {
   OccupancyGrid grid_;
   int pw_ = 0, ph_ = 0;             // padded size (one border cell each side)
   std::vector<std::uint8_t> occ_;   // 0 free, 1 wall, 2 outside
+  std::vector<std::uint8_t> jump_;  // Chebyshev distance to the nearest non-free cell, in cells
 };
 
 // Beams i = 0..n-1 at angle angle_min + i * inc from the sensor heading.

@@ -1,6 +1,8 @@
 // `tagalong simulate`: one scenario to one HDF5 log, or a suite to N logs.
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -22,6 +24,8 @@ struct SimulateOptions {
   std::size_t count = 10;
   int threads = 0;
   bool no_camera = false, json = false;
+  std::string frames_dir;
+  int frame_step = 10;
 };
 
 int run_simulate(const SimulateOptions& o) {
@@ -48,6 +52,17 @@ int run_simulate(const SimulateOptions& o) {
     if (std::filesystem::path(o.out).has_parent_path())
       std::filesystem::create_directories(std::filesystem::path(o.out).parent_path());
     io::write_log_hdf5(log, o.out);
+    if (!o.frames_dir.empty()) {
+      // The frames as stored (JPEG), decoded to PNG files to look at.
+      std::filesystem::create_directories(o.frames_dir);
+      for (std::size_t i = 0; i < log.frames.size(); i += std::size_t(std::max(1, o.frame_step))) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame-%05zu.png", i);
+        const cv::Mat img = cv::imdecode(log.frames[i].data, cv::IMREAD_COLOR);
+        if (!cv::imwrite((std::filesystem::path(o.frames_dir) / name).string(), img))
+          throw RuntimeError("cannot write frames to " + o.frames_dir);
+      }
+    }
     out["log"] = o.out;
     out["family"] = s.family;
     out["seed"] = seed;
@@ -78,6 +93,8 @@ CommandRegistrar reg{"simulate", "Simulate a scenario (or a suite of varied scen
                            "Seed (default: the scenario's or suite's own)");
                        sub.add_flag("--no-camera", o->no_camera, "Skip rendering camera frames");
                        sub.add_flag("--json", o->json, "Print a JSON summary");
+                       sub.add_option("--frames-dir", o->frames_dir, "Also write every --frame-step-th camera frame here (PNG)");
+                       sub.add_option("--frame-step", o->frame_step, "Frame step for --frames-dir")->capture_default_str();
                        return [o] { return run_simulate(*o); };
                      }};
 
