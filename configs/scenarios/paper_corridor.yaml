@@ -6,7 +6,7 @@
 name: paper-corridor
 family: paper_corridor
 seed: 1
-duration_s: 75
+duration_s: 85
 rate_hz: 10
 world:
   corridor: {length_m: 20, width_m: 2.0}

@@ -32,7 +32,7 @@ void RobotMotion::apply(double v_cmd, double w_cmd, double dt) {
   const double v_odo = v_ * (1.0 + n_.scale_error + n_.slip_sigma * N(rng_));
   const double w_odo = w_ * (1.0 + n_.turn_sigma * N(rng_)) + n_.drift_radps;
   odom_ = arc(odom_, v_odo, w_odo, dt);
-  if ((pose_.translation() - trail_.back()).norm() > 0.05) trail_.push_back(pose_.translation());
+  if (!returning_ && (pose_.translation() - trail_.back()).norm() > 0.05) trail_.push_back(pose_.translation());
 }
 
 void RobotMotion::step_follow(const Eigen::Vector2d* target, double dt) {
