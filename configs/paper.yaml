@@ -113,9 +113,22 @@ mapping:
     occupied_above: 0.5
     free_below: -0.3
     max_map_range_m: 20.0
+    max_range_clear_m: 10.0   # no-return beams clear this far, never prove see-through
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
     margin_m: 2.0
 
 # --- planning: Laplace potential (section 5) ---
-planning: {}
+planning:
+  # The paper gives no robot size; 0.25 m is a typical radius of the small
+  # wheeled base it shows (our choice). MovingAI maps (1 m per cell, no
+  # metric scale) are planned with radius 0 by the benchmark.
+  robot_radius_m: 0.25
+  unknown_is_obstacle: true   # our choice: never return through unmapped space
+  solver: direct              # direct LDL^T, or red_black_sor (the reference)
+  residual_tol: 1.0e-6        # relative Laplace residual at which both solvers stop (our choice)
+  max_sweeps: 200000
+  sor_omega: 1.0              # 1 = red-black Gauss-Seidel (the reference); see planning_options.hpp
+  threads: 0
+  step_cells: 0.5             # gradient-descent step, cells (our choice)
+  resolve_budget_per_cell: 40.0
