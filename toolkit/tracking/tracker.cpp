@@ -1,7 +1,9 @@
 #include "tracking/tracker.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -78,11 +80,23 @@ void Tracker::evaluate(const LaserScan& scan, const Images& im, std::vector<Poin
   if (opt_.cues.has(kH) && im.ok) {
     const auto t0 = Clock::now();
     const double aspect = hog_->window_aspect();
+    std::map<std::array<int, 4>, double> cache;
     for (auto& p : pts)
       if (const auto r = region(p.xy_m)) {
         // The person box at the classifier window's aspect, same centre and height.
-        const int w = std::max(1, int(std::lround(r->height * aspect)));
-        p.H = hog_->score(cv::Rect(r->x + r->width / 2 - w / 2, r->y, w, r->height));
+        int w = std::max(1, int(std::lround(r->height * aspect)));
+        cv::Rect box(r->x + r->width / 2 - w / 2, r->y, w, r->height);
+        if (opt_.hog_snap > 0) {
+          const int g = std::max(1, r->height / opt_.hog_snap);
+          box.x = (box.x + g / 2) / g * g;
+          box.y = (box.y + g / 2) / g * g;
+          box.height = std::max(g, (box.height + g / 2) / g * g);
+          box.width = std::max(1, int(std::lround(box.height * aspect)));
+        }
+        const std::array<int, 4> key{box.x, box.y, box.width, box.height};
+        auto it = cache.find(key);
+        if (it == cache.end()) it = cache.emplace(key, hog_->score(box)).first;
+        p.H = it->second;
       }
     t.H_ms += ms_since(t0);
   }

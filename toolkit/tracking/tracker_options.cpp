@@ -9,7 +9,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   o.laser = laser::LaserOptions::from_yaml(root.child("laser"));
   const ConfigReader c = root.child("tracking");
   c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_downsample", "lost_support_min",
-                "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter"});
+                "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_pyramid"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
@@ -21,6 +21,9 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   c.get("lost_frames", o.lost_frames);
   c.get("reacquire_min_c", o.reacquire_min_c);
   c.get("seed", o.seed);
+  c.get("hog_snap", o.hog_snap);
+  c.get("hog_pyramid", o.hog_pyramid);
+  if (o.hog_snap < 0) c.fail("hog_snap", "must be >= 0");
   const ConfigReader p = c.child("person");
   p.allow_only({"height_m", "width_m", "min_height_px", "min_visible"});
   p.get("height_m", o.region.height_m);

@@ -24,6 +24,13 @@ struct TrackerOptions {
   std::string eval_scope = "near";
   double eval_radius_m = 1.0;
   int color_downsample = 4;         // colour histograms on a 1/4-size frame (speed; our choice)
+  // Neighbouring points of one person give nearly the same box: boxes are
+  // snapped to a grid of 1/hog_snap of their height and scored once per frame
+  // (0 = no snapping). Our choice, for speed.
+  int hog_snap = 24;
+  // Score the HOG cue on a per-frame pyramid (true) or by resizing each box
+  // to the window (false); see tracking/region_scorer.hpp.
+  bool hog_pyramid = false;
   // Lost target: support (largest unnormalised particle weight, Eq. 4) below
   // lost_support_min for lost_frames frames in a row.
   double lost_support_min = 0.05;
