@@ -7,6 +7,8 @@
 #include "core/error.hpp"
 #include "experiments/sim/scenario.hpp"
 #include "experiments/sim/simulator.hpp"
+#include "io/map_io.hpp"
+#include <filesystem>
 #include "sim_test_util.hpp"
 
 using namespace tagalong;
@@ -158,4 +160,44 @@ TEST_CASE("replayed trajectory is mapped by offset, rotation and time window") {
   const PersonPose b = w.people[1].at(3.0);
   CHECK(b.pos_m.x() == doctest::Approx(8.0));
   CHECK(b.vel_mps.x() == doctest::Approx(-1.0));
+}
+
+TEST_CASE("a world loaded from a map file: rays meet its walls") {
+  test::TempDir tmp("simmap");
+  // A 6 m x 4 m room at 0.1 m with a one-cell wall all round.
+  OccupancyGrid g(60, 40, 0.1, Cell::Free);
+  for (int ix = 0; ix < 60; ++ix) g.at(ix, 0) = g.at(ix, 39) = Cell::Occupied;
+  for (int iy = 0; iy < 40; ++iy) g.at(0, iy) = g.at(59, iy) = Cell::Occupied;
+  io::write_map_server(g, tmp.file("room.yaml"));
+  const std::string p = tmp.file("m.yaml");
+  {
+    std::ofstream f(p);
+    f << "duration_s: 1\ncamera: {enabled: false}\nlaser: {noise_sigma_m: 0, mount_x_m: 0}\n"
+      << "world: {map: room.yaml}\n"
+      << "people:\n  - path: [{x_m: 4.0, y_m: 1.0}]\n"
+      << "robot: {x_m: 2.0, y_m: 2.0, theta_deg: 90}\n";
+  }
+  const Log log = simulate(load_scenario(p), 1);
+  const LaserScan& s = log.scans.front();
+  // Facing +y from (2, 2): the top wall's inner face is at y = 3.9.
+  CHECK(s.ranges_m[180] == doctest::Approx(1.9).epsilon(1e-4));
+  // Beam 0 points to the robot's right, world +x: wall face at x = 5.9; beam 360 to -x: x = 0.1.
+  CHECK(s.ranges_m[0] == doctest::Approx(3.9).epsilon(1e-4));
+  CHECK(s.ranges_m[360] == doctest::Approx(1.9).epsilon(1e-4));
+}
+
+TEST_CASE("a real ETH trajectory replays as a pedestrian") {
+  const std::string dir = REQUIRE_SHARED_DATA("trajectories");
+  const std::string p = std::string(TAGALONG_BINARY_DIR) + "/test-tmp-eth.yaml";
+  {
+    std::ofstream f(p);
+    f << "duration_s: 8\ncamera: {enabled: false}\nworld:\n  corridor: {length_m: 40, width_m: 20}\n"
+      << "people:\n  - path: [{x_m: 2.0, y_m: 0.0}]\n"
+      << "  - role: pedestrian\n    trajectory: {file: " << dir << "/eth/obsmat.txt, id: 1, offset_m: [5.0, -5.0]}\n";
+  }
+  const Log log = simulate(load_scenario(p), 1);
+  std::size_t seen = 0;
+  for (const auto& t : log.truth) seen += !t.others.empty();
+  CHECK(seen > 5);
+  std::filesystem::remove(p);
 }
