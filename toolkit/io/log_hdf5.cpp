@@ -26,8 +26,10 @@ using u64 = std::uint64_t;
 const h5::WriteOptions kPacked{{}, 4, true};
 // The per-beam datasets are read in blocks while streaming: 16k-element
 // chunks (64 kB of floats) keep HDF5's chunk buffers below glibc's mmap
-// threshold, so decompressing a chunk costs no page faults.
-const h5::WriteOptions kBeams{{16384}, 4, true};
+// threshold, so decompressing a chunk costs no page faults. No shuffle:
+// on freiburg-079's ranges (decimal readings) deflate alone gives a smaller
+// dataset (1.99 vs 3.25 MB) that inflates in 60 % of the time.
+const h5::WriteOptions kBeams{{16384}, 4, false};
 // JPEG/PNG bytes are compressed already: deflate would cost time for ~1 %,
 // so image bytes are chunked (1 MiB, so a frame is one or two chunk reads)
 // but not deflated.
