@@ -1,5 +1,5 @@
 # libFuzzer targets (configure with CC=clang CXX=clang++ -DTAGALONG_FUZZ=ON;
-# run them with tools/fuzz.sh). The parsers' modules (core, io) are compiled
+# run them with toolkit/io/fuzz/run.sh). The parsers' modules (core, io) are compiled
 # again here with -fsanitize=fuzzer-no-link,address so that libFuzzer sees
 # their coverage and ASan their memory errors; the rest of the toolkit is not
 # needed.

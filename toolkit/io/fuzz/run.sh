@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (CARMEN/DP-SLAM text, maps, ROS bags) for a
-# bounded time each. Usage: tools/fuzz.sh [SECONDS_PER_TARGET=60] [BUILD_DIR=build-fuzz]
+# bounded time each. Usage: toolkit/io/fuzz/run.sh [SECONDS_PER_TARGET=60] [BUILD_DIR=build-fuzz]
 # Builds them first (clang, -DTAGALONG_FUZZ=ON). Exit status non-zero when a
 # target finds a crash, leak, timeout or an exception that is not InputError;
 # the reproducer is left in BUILD_DIR/fuzz/artifacts/.
 set -euo pipefail
 secs=${1:-60}
 build=${2:-build-fuzz}
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../../.." && pwd)
 cd "$root"
 if [[ ! -f "$build/build.ninja" ]]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
