@@ -85,14 +85,14 @@ mapping:
     max_iterations: 60
     max_corr_dist_start_m: 1.0  # keyframes ~1 m / 20 deg apart: start wide...
     max_corr_dist_end_m: 0.25   # ...and shrink
-    gate_shrink: 0.75         # narrowed each time the pose settles (coarse to fine)
-    settle_trans_m: 0.01
-    settle_rot_rad: 0.002
+    gate_shrink: 0.5          # narrowed each time the pose settles (coarse to fine)
+    settle_trans_m: 0.02
+    settle_rot_rad: 0.004
     trim_fraction: 0.1
     cauchy_min_m: 0.01
     cauchy_gate_share: 0.25   # robust scale >= this share of the gate (annealing)
-    converge_trans_m: 1.0e-4
-    converge_rot_rad: 1.0e-5
+    converge_trans_m: 5.0e-4
+    converge_rot_rad: 5.0e-5
     min_correspondences: 20
     min_inlier_fraction: 0.3
     good_inlier_fraction: 0.6

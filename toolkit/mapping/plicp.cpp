@@ -46,14 +46,16 @@ int nearest_in_angular_order(const ScanPoints& ref, const Pose2& mount_inv, cons
   return best;
 }
 
-PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& seed, const PlIcpOptions& opt) {
+PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& seed, const PlIcpOptions& opt,
+                     const Pose2& prior, bool refine) {
   PlIcpResult res;
   Pose2 T = seed;
   const Pose2 mount_inv = ref.mount.inverse();
   std::vector<Pair> pairs;
   pairs.reserve(cur.size());
   std::vector<double> absres;
-  double gate = opt.max_corr_dist_start_m;
+  double gate = refine ? opt.max_corr_dist_end_m : opt.max_corr_dist_start_m;
+  double L_used = 1.0;
   Eigen::Matrix3d H_last = Eigen::Matrix3d::Zero();
   bool degenerate = false;
   for (int it = 0; it < opt.max_iterations; ++it) {
@@ -120,6 +122,7 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
       swr2 += w * p.resid * p.resid;
     }
     H_last = Hg;
+    L_used = L;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hg);
     const Eigen::Vector3d lam = es.eigenvalues();
     const double lmax = lam(2);
@@ -160,6 +163,23 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
     }
   }
   res.motion = T;
+  if (degenerate && !refine) {
+    // The coarse iterations may have slid along the direction the scans
+    // cannot see (a corridor with doors every metre): put that component
+    // back at the odometry prior and refine the others at the final gate.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eg(H_last);
+    const Eigen::Vector3d d(prior.x_m - T.x_m, prior.y_m - T.y_m, wrap_angle(prior.theta_rad - T.theta_rad) * L_used);
+    Eigen::Vector3d back = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k)
+      if (eg.eigenvalues()(k) < opt.degenerate_ratio * eg.eigenvalues()(2)) {
+        const Eigen::Vector3d v = eg.eigenvectors().col(k);
+        back += v * v.dot(d);
+      }
+    const Pose2 reset(T.x_m + back(0), T.y_m + back(1), wrap_angle(T.theta_rad + back(2) / L_used));
+    PlIcpResult again = run_once(ref, cur, reset, opt, prior, true);
+    again.iterations += res.iterations;
+    return again;
+  }
   // Final report at the final gate and pose.
   int inl = 0;
   double sr2 = 0;
@@ -208,14 +228,15 @@ PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, 
                 std::to_string(current.size()) + ")";
     return r;
   }
-  PlIcpResult best = run_once(reference, current, seed, opt);
+  PlIcpResult best = run_once(reference, current, seed, opt, seed, false);
   best.hypotheses_tried = 1;
   int iters = best.iterations, tried = 1;
   if (!best.ok || best.inlier_fraction < opt.good_inlier_fraction) {
     for (int k = 1; k <= opt.hypothesis_rot_count; ++k)
       for (int sgn : {1, -1}) {
         const double off = sgn * k * opt.hypothesis_rot_step_deg * M_PI / 180.0;
-        PlIcpResult r = run_once(reference, current, Pose2(seed.x_m, seed.y_m, wrap_angle(seed.theta_rad + off)), opt);
+        PlIcpResult r = run_once(reference, current, Pose2(seed.x_m, seed.y_m, wrap_angle(seed.theta_rad + off)), opt,
+                                 seed, false);
         iters += r.iterations;
         ++tried;
         if (better(r, best)) best = r;
