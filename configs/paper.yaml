@@ -130,4 +130,4 @@ planning:
   sor_omega: 1.0              # 1 = red-black Gauss-Seidel (the reference); see planning_options.hpp
   threads: 0
   step_cells: 0.5             # gradient-descent step, cells (our choice)
-  resolve_budget_per_cell: 40.0
+  resolve_budget_per_cell: 10.0  # warm re-solve gives up (full solve) after this many updates per free cell

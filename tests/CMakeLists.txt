@@ -1,6 +1,8 @@
 # One doctest executable per module folder (tests/<module>/*.cpp), each a CTest
 # test, so a module's tests build and run on their own.
 find_package(doctest REQUIRED)
+# ompl_FOUND is set in experiments/'s scope; tests that drive OMPL need it here too.
+find_package(ompl QUIET)
 add_library(tagalong_test_main STATIC doctest_main.cpp)
 target_link_libraries(tagalong_test_main PUBLIC doctest::doctest tagalong)
 target_include_directories(tagalong_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

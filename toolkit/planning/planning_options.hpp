@@ -25,7 +25,7 @@ struct PlanningOptions {
   double step_cells = 0.5;        // gradient-descent step length
   // Warm re-solve: relax only where the residual exceeds the tolerance; fall back
   // to a full solve after this many cell updates per free cell.
-  double resolve_budget_per_cell = 40.0;
+  double resolve_budget_per_cell = 10.0;
 
   static PlanningOptions from_yaml(const ConfigReader& cfg);
 };
