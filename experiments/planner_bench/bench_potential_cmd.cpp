@@ -1,0 +1,144 @@
+// `tagalong bench-potential`: the potential solvers side by side on MovingAI
+// maps: the direct log-space solve (ours), the red-black Gauss-Seidel
+// reference to the same residual, the plain double-precision SOR baseline
+// (does its descent move?), and the warm re-solve after a local obstacle.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "core/command.hpp"
+#include "core/error.hpp"
+#include "experiments/paths.hpp"
+#include "io/map_io.hpp"
+#include "planning/gradient_path.hpp"
+#include "planning/log_potential.hpp"
+#include "planning/plain_potential.hpp"
+
+namespace tagalong {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string maps;
+  std::vector<std::string> names = {"rooms/8room_000", "mazes/maze512-1-0", "random/random512-10-0", "dao/brc100d",
+                                    "cities/Berlin_0_256"};
+  double tol = 1e-6;
+  long ref_max_sweeps = 3000;
+  int threads = 2;
+  bool json = false;
+};
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int run(const Options& o) {
+  std::string dir = o.maps;
+  if (dir.empty()) dir = data_subdir(default_data_dir(), "grid/movingai");
+  if (dir.empty() || !fs::is_directory(dir)) throw InputError(o.maps, "--maps", "MovingAI folder not found");
+  nlohmann::json rows = nlohmann::json::array();
+  if (!o.json)
+    std::cout << "residual tolerance " << o.tol << ", " << o.threads << " threads; reference capped at "
+              << o.ref_max_sweeps << " sweeps\n\n"
+              << "| map | cells | direct ms | residual | red-black GS ms (sweeps, residual) | speed-up | plain SOR: "
+                 "U(start), descent steps | re-solve ms (updates, fell back) | Laplace path |\n"
+              << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& name : o.names) {
+    const std::string path = (fs::path(dir) / (name + ".map")).string();
+    const OccupancyGrid g = io::read_movingai_map(path);
+    const auto scen = io::read_movingai_scen(path + ".scen");
+    if (scen.empty()) throw InputError(path + ".scen", "", "no problems");
+    const auto& pr = scen.back();  // the longest
+    const Eigen::Vector2i start = io::movingai_cell(pr.start_x, pr.start_y, g.height);
+    const Eigen::Vector2i goal = io::movingai_cell(pr.goal_x, pr.goal_y, g.height);
+    const planning::FreeMask mask = planning::inflate(g, 0.0);
+    planning::PlanningOptions po;
+    po.residual_tol = o.tol;
+    po.threads = o.threads;
+
+    planning::SolveStats sd;
+    planning::LogPotential pot = planning::solve_direct(mask, goal, &sd);
+    const planning::Descent d = planning::descend(mask, pot, {start.x() + 0.5, start.y() + 0.5});
+
+    // Reference: red-black Gauss-Seidel in log space to the same residual.
+    planning::PlanningOptions ref = po;
+    ref.max_sweeps = int(o.ref_max_sweeps);
+    planning::SolveStats sr;
+    bool ref_converged = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      planning::solve_red_black_sor(mask, goal, ref, &sr);
+    } catch (const RuntimeError&) {
+      ref_converged = false;
+      sr.time_ms = ms_since(t0);
+      sr.iterations = o.ref_max_sweeps;
+    }
+    // Baseline: plain double SOR and its descent.
+    const planning::PlainPotential plain = planning::solve_plain_sor(mask, goal, 1e-12, 2000, 1.9);
+    const planning::PlainDescent pd = planning::descend_plain(mask, plain, start, goal);
+
+    // Re-solve after a 3x3 obstacle dropped mid-path.
+    std::vector<Eigen::Vector2i> block;
+    planning::FreeMask m2 = mask;
+    if (d.status == planning::DescentStatus::Reached) {
+      const Eigen::Vector2d mid = d.points[d.points.size() / 2];
+      const Eigen::Vector2i c(int(mid.x()), int(mid.y()));
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector2i q(c.x() + dx, c.y() + dy);
+          if (q == goal || q == start || !m2.is_free(q.x(), q.y())) continue;
+          m2.free[std::size_t(q.y()) * m2.width + q.x()] = 0;
+          block.push_back(q);
+        }
+    }
+    const planning::SolveStats sw = planning::resolve_warm(m2, block, po, pot);
+    const double speedup = sr.time_ms / sd.time_ms;
+    nlohmann::json row = {{"map", name},
+                          {"unknowns", sd.unknowns},
+                          {"direct_ms", sd.time_ms},
+                          {"direct_residual", sd.residual},
+                          {"reference_ms", sr.time_ms},
+                          {"reference_sweeps", sr.iterations},
+                          {"reference_converged", ref_converged},
+                          {"speedup", speedup},
+                          {"plain_value_at_start", plain.at(start.x(), start.y())},
+                          {"plain_descent_steps", pd.steps},
+                          {"plain_reached", pd.reached},
+                          {"resolve_ms", sw.time_ms},
+                          {"resolve_updates", sw.iterations},
+                          {"resolve_fell_back", sw.fell_back},
+                          {"laplace_reached", d.status == planning::DescentStatus::Reached}};
+    rows.push_back(row);
+    if (!o.json)
+      std::cout << "| " << name << " | " << sd.unknowns << " | " << std::fixed << std::setprecision(1) << sd.time_ms
+                << " | " << std::scientific << std::setprecision(1) << sd.residual << std::fixed << " | "
+                << sr.time_ms << " (" << sr.iterations << ", "
+                << (ref_converged ? "converged" : "NOT converged") << ") | " << (ref_converged ? "" : ">= ")
+                << speedup << "x | " << std::setprecision(17) << plain.at(start.x(), start.y())
+                << std::setprecision(1) << ", " << pd.steps << (pd.reached ? " (reached)" : " (stalled)") << " | "
+                << sw.time_ms << " (" << sw.iterations << (sw.fell_back ? ", yes" : ", no") << ") | "
+                << (d.status == planning::DescentStatus::Reached ? "reached" : "STALLED") << " |\n";
+  }
+  if (o.json) std::cout << nlohmann::json{{"tolerance", o.tol}, {"threads", o.threads}, {"rows", rows}}.dump(2) << "\n";
+  return 0;
+}
+
+CommandRegistrar reg{"bench-potential", "Potential solvers side by side: direct log-space vs red-black GS vs plain SOR",
+                     [](CLI::App& sub) {
+                       auto o = std::make_shared<Options>();
+                       sub.add_option("--maps", o->maps, "MovingAI folder (default: <data>/grid/movingai)");
+                       sub.add_option("--map", o->names, "Maps relative to the folder, without .map")->capture_default_str();
+                       sub.add_option("--tol", o->tol, "Residual both solvers stop at")->capture_default_str();
+                       sub.add_option("--ref-max-sweeps", o->ref_max_sweeps, "Cap on the reference's sweeps")->capture_default_str();
+                       sub.add_option("--threads", o->threads, "OpenMP threads for the reference")->capture_default_str();
+                       sub.add_flag("--json", o->json, "JSON instead of a Markdown table");
+                       return [o] { return run(*o); };
+                     }};
+
+}  // namespace
+}  // namespace tagalong
