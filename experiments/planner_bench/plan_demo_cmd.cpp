@@ -13,6 +13,7 @@
 #include "experiments/demo_stage.hpp"
 #include "experiments/planner_bench/path_picture.hpp"
 #include "io/map_io.hpp"
+#include "planning/free_space.hpp"
 #include "planning/laplace_planner.hpp"
 
 namespace tagalong {
@@ -96,13 +97,49 @@ void run_plan_stage(DemoContext& ctx) {
   const Eigen::Vector2d goal_m = g.cell_center(goal.x(), goal.y()), start_m = g.cell_center(start.x(), start.y());
   const planning::PlanResult r1 = planner.plan(start_m, goal_m);
   if (!r1.ok()) throw RuntimeError("plan stage: " + r1.message);
-  // The new obstacle: a 0.4 m box centred on the path's midpoint.
-  const Eigen::Vector2d mid = r1.path_m[r1.path_m.size() / 2];
+  // The new obstacle: a 0.4 m box on the path, as the laser would see it on
+  // the way back. On a narrow map (the simulated 2 m corridor once walls are
+  // inflated by the robot radius) a box on the centre line can close the way
+  // entirely, so candidates along and beside the path are tried and the first
+  // that leaves start and goal connected is used.
   const int half = std::max(1, int(std::lround(0.2 / g.resolution_m)));
-  const Eigen::Vector2i mc = g.cell_of(mid);
+  const auto box_at = [&](const Eigen::Vector2i& c) {
+    std::vector<Eigen::Vector2i> cells;
+    for (int dy = -half; dy < half; ++dy)
+      for (int dx = -half; dx < half; ++dx) cells.emplace_back(c.x() + dx, c.y() + dy);
+    return cells;
+  };
+  const auto leaves_a_way = [&](const std::vector<Eigen::Vector2i>& cells) {
+    OccupancyGrid g2 = planner.grid();
+    for (const auto& c : cells)
+      if (g2.in_bounds(c.x(), c.y())) g2.at(c.x(), c.y()) = Cell::Occupied;
+    const planning::FreeMask m2 = planning::inflate(g2, planner.radius_cells());
+    const std::vector<int> comp = planning::components(m2);
+    if (!m2.is_free(start.x(), start.y()) || !m2.is_free(goal.x(), goal.y())) return false;
+    return comp[std::size_t(start.y()) * m2.width + start.x()] == comp[std::size_t(goal.y()) * m2.width + goal.x()];
+  };
   std::vector<Eigen::Vector2i> box;
-  for (int dy = -half; dy < half; ++dy)
-    for (int dx = -half; dx < half; ++dx) box.emplace_back(mc.x() + dx, mc.y() + dy);
+  for (double along : {0.5, 0.4, 0.6, 0.3, 0.7}) {
+    const std::size_t k = std::min(r1.path_m.size() - 1, std::size_t(along * double(r1.path_m.size())));
+    const std::size_t k2 = std::min(r1.path_m.size() - 1, k + 1);
+    Eigen::Vector2d dir = r1.path_m[k2] - r1.path_m[k > 0 ? k - 1 : 0];
+    dir = dir.norm() > 1e-9 ? dir.normalized() : Eigen::Vector2d(1, 0);
+    const Eigen::Vector2d side(-dir.y(), dir.x());
+    for (double off_m : {0.0, 0.25, -0.25, 0.4, -0.4}) {
+      const auto cells = box_at(g.cell_of(r1.path_m[k] + off_m * side));
+      if (leaves_a_way(cells)) {
+        box = cells;
+        break;
+      }
+    }
+    if (!box.empty()) break;
+  }
+  if (box.empty()) {
+    *ctx.report << "## Return planning (Laplace potential, section 5)\n\nMap: " << source
+                << ": return path of " << r1.length_m << " m; no place for a new obstacle leaves a way "
+                << "home on this map, so the re-solve step was skipped.\n\n";
+    return;
+  }
   const planning::PlanResult r2 = planner.add_obstacles_and_replan(box, start_m);
   if (!r2.ok()) throw RuntimeError("plan stage: after the new obstacle: " + r2.message);
 
