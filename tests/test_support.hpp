@@ -4,6 +4,8 @@
 // running the tagalong executable for end-to-end tests.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <random>
 #include <string>
 
@@ -27,6 +29,14 @@ struct TempDir {
   }
   std::string file(const std::string& name) const { return (path / name).string(); }
 };
+
+// Whole text file ("" if unreadable).
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 // ../shared/data beside the source tree (or $TAGALONG_DATA), or "" if absent.
 inline std::string shared_data(const std::string& sub = "") {

@@ -9,19 +9,12 @@
 
 using namespace tagalong;
 
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
+using test::read_text;
 
 TEST_CASE("tagalong --help lists commands and every command has --help") {
   test::TempDir tmp("cli");
   REQUIRE(test::run_tagalong("--help", tmp.file("help.txt")) == 0);
-  const std::string help = slurp(tmp.file("help.txt"));
+  const std::string help = read_text(tmp.file("help.txt"));
   CHECK(help.find("demo") != std::string::npos);
   // Every subcommand named in the help answers --help with exit 0.
   std::istringstream lines(help);

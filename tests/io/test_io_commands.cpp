@@ -11,16 +11,7 @@
 
 using namespace tagalong;
 
-namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-}  // namespace
+using test::read_text;
 
 TEST_CASE("convert a CARMEN log to HDF5, then info on both agrees") {
   test::TempDir tmp("cmd");
@@ -41,7 +32,7 @@ TEST_CASE("convert a CARMEN log to HDF5, then info on both agrees") {
   for (const std::string f : {"a.log", "a.h5"}) {
     CAPTURE(f);
     REQUIRE(test::run_tagalong("info --json " + tmp.file(f), tmp.file("info.json")) == 0);
-    const auto j = nlohmann::json::parse(slurp(tmp.file("info.json")));
+    const auto j = nlohmann::json::parse(read_text(tmp.file("info.json")));
     CHECK(j["format"] == (f == "a.log" ? "carmen" : "hdf5"));
     CHECK(j["scans"] == 12);
     CHECK(j["beams"] == 4);
@@ -53,14 +44,14 @@ TEST_CASE("convert a CARMEN log to HDF5, then info on both agrees") {
     CHECK(j["stamps"]["max_s"] == 12.0);
   }
   REQUIRE(test::run_tagalong("info " + tmp.file("a.h5"), tmp.file("info.txt")) == 0);
-  CHECK(slurp(tmp.file("info.txt")).find("non-monotonic stamps: 1") != std::string::npos);
+  CHECK(read_text(tmp.file("info.txt")).find("non-monotonic stamps: 1") != std::string::npos);
 }
 
 TEST_CASE("info on a map prints size, resolution and cell counts") {
   test::TempDir tmp("cmdmap");
   std::ofstream(tmp.file("m.map")) << "type octile\nheight 2\nwidth 3\nmap\n.@.\n@@.\n";
   REQUIRE(test::run_tagalong("info --json " + tmp.file("m.map"), tmp.file("o.json")) == 0);
-  const auto j = nlohmann::json::parse(slurp(tmp.file("o.json")));
+  const auto j = nlohmann::json::parse(read_text(tmp.file("o.json")));
   CHECK(j["format"] == "movingai");
   CHECK(j["width"] == 3);
   CHECK(j["height"] == 2);
@@ -74,10 +65,10 @@ TEST_CASE("convert and info exit 2 naming the file on bad input") {
   std::ofstream(tmp.file("bad.log")) << "FLASER 9 1 2\n";
   std::ofstream(tmp.file("bad.map")) << "type octile\nheight 1\nwidth 2\nmap\n.?\n";
   CHECK(test::run_tagalong("convert " + tmp.file("bad.log") + " " + tmp.file("o.h5"), "", tmp.file("e1")) == 2);
-  CHECK(slurp(tmp.file("e1")).find("bad.log") != std::string::npos);
-  CHECK(slurp(tmp.file("e1")).find("line 1 (FLASER)") != std::string::npos);
+  CHECK(read_text(tmp.file("e1")).find("bad.log") != std::string::npos);
+  CHECK(read_text(tmp.file("e1")).find("line 1 (FLASER)") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(tmp.file("o.h5")));
   CHECK(test::run_tagalong("info " + tmp.file("bad.map"), "", tmp.file("e2")) == 2);
-  CHECK(slurp(tmp.file("e2")).find("unknown map cell '?'") != std::string::npos);
+  CHECK(read_text(tmp.file("e2")).find("unknown map cell '?'") != std::string::npos);
   CHECK(test::run_tagalong("info " + tmp.file("missing.h5")) == 2);
 }

@@ -11,14 +11,7 @@
 
 using namespace tagalong;
 
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
+using test::read_text;
 
 TEST_CASE("tagalong train --compare and eval on the synthetic set: exit codes, JSON keys, files") {
   test::TempDir dir("train-cli");
@@ -29,7 +22,7 @@ TEST_CASE("tagalong train --compare and eval on the synthetic set: exit codes, J
   REQUIRE(test::run_tagalong("train --daimler " + data + " --sets 1,2 --weak 20 --threads 2 --out " + model +
                                  " --compare --test-sets T1 --json",
                              dir.file("train.json"), dir.file("train.err")) == 0);
-  const auto j = nlohmann::json::parse(slurp(dir.file("train.json")));
+  const auto j = nlohmann::json::parse(read_text(dir.file("train.json")));
   REQUIRE(j["methods"].size() == 3);
   std::vector<std::string> names;
   for (const auto& m : j["methods"]) {
@@ -49,7 +42,7 @@ TEST_CASE("tagalong train --compare and eval on the synthetic set: exit codes, J
 
   REQUIRE(test::run_tagalong("eval --model " + model + " --daimler " + data + " --sets T1 --json --roc " + dir.file("r"),
                              dir.file("eval.json")) == 0);
-  const auto e = nlohmann::json::parse(slurp(dir.file("eval.json")));
+  const auto e = nlohmann::json::parse(read_text(dir.file("eval.json")));
   CHECK(e["n"] == 120);
   CHECK(e["eer"].get<double>() == doctest::Approx(j["methods"][0]["test"]["T1"]["eer"].get<double>()));
   CHECK(std::filesystem::exists(dir.file("r.csv")));
@@ -58,7 +51,7 @@ TEST_CASE("tagalong train --compare and eval on the synthetic set: exit codes, J
   // Bad input: exit 2 with the cause naming the file / field.
   CHECK(test::run_tagalong("eval --model " + dir.file("none.h5") + " --daimler " + data) == 2);
   CHECK(test::run_tagalong("eval --model " + model + " --daimler " + data + " --sets T9", "", dir.file("e.err")) == 2);
-  CHECK(slurp(dir.file("e.err")).find("T9") != std::string::npos);
+  CHECK(read_text(dir.file("e.err")).find("T9") != std::string::npos);
   CHECK(test::run_tagalong("train --daimler " + data + " --weak 0 --out " + dir.file("x.h5")) == 2);
   CHECK(test::run_tagalong("train --daimler " + dir.file("nope") + " --out " + dir.file("x.h5")) == 2);
   CHECK(test::run_tagalong("train --bogus-flag") == 2);

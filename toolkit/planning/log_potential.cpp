@@ -117,4 +117,15 @@ SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>
   return st;
 }
 
+LogPotential goal_only_potential(const FreeMask& mask, Eigen::Vector2i goal) {
+  if (!mask.is_free(goal.x(), goal.y())) throw InputError("", "goal", "the goal is off the map or inside an obstacle");
+  LogPotential pot;
+  pot.width = mask.width;
+  pot.height = mask.height;
+  pot.goal = goal;
+  pot.u.assign(std::size_t(mask.width) * mask.height, kInf);
+  pot.u[std::size_t(goal.y()) * mask.width + goal.x()] = 0;
+  return pot;
+}
+
 }  // namespace tagalong::planning

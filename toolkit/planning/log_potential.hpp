@@ -58,6 +58,9 @@ double gauss_seidel_value(const FreeMask& mask, const LogPotential& pot, int ix,
 double max_residual(const FreeMask& mask, const LogPotential& pot);
 
 // Full solves. The goal must be a free cell (InputError otherwise).
+// All cells at +inf but the goal at 0; InputError if the goal is not free.
+// The starting state of every solver.
+LogPotential goal_only_potential(const FreeMask& mask, Eigen::Vector2i goal);
 LogPotential solve_direct(const FreeMask& mask, Eigen::Vector2i goal, SolveStats* stats = nullptr);
 LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                                  SolveStats* stats = nullptr);

@@ -74,15 +74,9 @@ ExtNum positive_sum(const ExtNum& rhs, ForEach&& for_each) {
 
 LogPotential solve_direct(const FreeMask& mask, Eigen::Vector2i goal, SolveStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!mask.is_free(goal.x(), goal.y())) throw InputError("", "goal", "the goal is off the map or inside an obstacle");
+  LogPotential pot = goal_only_potential(mask, goal);
   const int w = mask.width, h = mask.height;
-  LogPotential pot;
-  pot.width = w;
-  pot.height = h;
-  pot.goal = goal;
-  pot.u.assign(std::size_t(w) * h, kInf);
   const std::size_t gi = std::size_t(goal.y()) * w + goal.x();
-  pot.u[gi] = 0;
 
   // Unknowns: the goal's 4-connected component without the goal itself.
   const std::vector<int> comp = components(mask);

@@ -21,15 +21,9 @@ namespace tagalong::planning {
 LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                                  SolveStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!mask.is_free(goal.x(), goal.y())) throw InputError("", "goal", "the goal is off the map or inside an obstacle");
+  LogPotential pot = goal_only_potential(mask, goal);
   const int w = mask.width, h = mask.height;
-  LogPotential pot;
-  pot.width = w;
-  pot.height = h;
-  pot.goal = goal;
-  pot.u.assign(std::size_t(w) * h, kInf);
   const std::size_t gi = std::size_t(goal.y()) * w + goal.x();
-  pot.u[gi] = 0;
   // Only the goal's component can become finite; restricting the sweep to it
   // keeps cut-off regions at +inf (their psi is exactly 0).
   const std::vector<int> comp = components(mask);
