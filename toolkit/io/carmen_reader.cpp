@@ -326,11 +326,13 @@ Log parse_carmen(const std::string& name, std::string_view text, const LogReadOp
   return log;
 }
 
-Log read_carmen(const std::string& path, const LogReadOptions& opt) {
+Log read_text_log(const std::string& path, const LogReadOptions& opt, TextLogParser parse) {
   const TextFile f = read_text_file(path);
-  Log log = parse_carmen(path, f.text, opt);
+  Log log = parse(path, f.text, opt);
   if (f.truncated) log.info.warnings.push_back("truncated gzip stream: read up to the last complete line");
   return log;
 }
+
+Log read_carmen(const std::string& path, const LogReadOptions& opt) { return read_text_log(path, opt, parse_carmen); }
 
 }  // namespace tagalong::io

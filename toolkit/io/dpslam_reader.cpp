@@ -4,7 +4,6 @@
 
 #include "core/error.hpp"
 #include "io/log_parsers.hpp"
-#include "io/text_file.hpp"
 
 namespace tagalong::io {
 
@@ -61,11 +60,6 @@ Log parse_dpslam(const std::string& name, std::string_view text, const LogReadOp
   return log;
 }
 
-Log read_dpslam(const std::string& path, const LogReadOptions& opt) {
-  const TextFile f = read_text_file(path);
-  Log log = parse_dpslam(path, f.text, opt);
-  if (f.truncated) log.info.warnings.push_back("truncated gzip stream: read up to the last complete line");
-  return log;
-}
+Log read_dpslam(const std::string& path, const LogReadOptions& opt) { return read_text_log(path, opt, parse_dpslam); }
 
 }  // namespace tagalong::io

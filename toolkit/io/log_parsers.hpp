@@ -23,4 +23,9 @@ std::pair<int, int> encoded_image_size(const std::vector<std::uint8_t>& bytes);
 // log.info (and a warning line for each kind found).
 void finish_log(Log& log);
 
+// Reads a plain or gzip text log with one of the parsers above; a gzip stream
+// cut short is a counted warning, not an error.
+using TextLogParser = Log (*)(const std::string& name, std::string_view text, const LogReadOptions& opt);
+Log read_text_log(const std::string& path, const LogReadOptions& opt, TextLogParser parse);
+
 }  // namespace tagalong::io
