@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "io/log_parsers.hpp"
+#include "io/text_file.hpp"
 
 namespace tagalong::io {
 
