@@ -127,10 +127,12 @@ planning:
   # metric scale) are planned with radius 0 by the benchmark.
   robot_radius_m: 0.25
   unknown_is_obstacle: true   # our choice: never return through unmapped space
-  solver: direct              # direct LDL^T, or red_black_sor (the reference)
+  solver: multigrid           # multigrid (log-space Newton, the fast one), direct (LDL^T), or red_black_sor (the reference)
   residual_tol: 1.0e-6        # relative Laplace residual at which both solvers stop (our choice)
   max_sweeps: 200000
   sor_omega: 1.0              # 1 = red-black Gauss-Seidel (the reference); see planning_options.hpp
   threads: 0
   step_cells: 0.5             # gradient-descent step, cells (our choice)
-  resolve_budget_per_cell: 10.0  # warm re-solve gives up (full solve) after this many updates per free cell
+  resolve_budget_per_cell: 10.0  # work-list re-solve (direct / red_black_sor) gives up (full solve) after this many updates per free cell
+  newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-8 are needed)
+  newton_linear_rel: 1.0e-3   # multigrid: each Newton step's BiCGStab stops at this relative residual (our choice, tuned for speed)

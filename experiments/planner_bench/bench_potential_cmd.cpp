@@ -1,8 +1,10 @@
 // `tagalong bench-potential`: the potential solvers side by side on MovingAI
-// maps: the direct log-space solve (ours), the red-black Gauss-Seidel
-// reference to the same residual, the plain double-precision SOR baseline
-// (does its descent move?), and the warm re-solve after a local obstacle.
+// maps: the multigrid Newton solve (ours, the planner's default), the
+// red-black Gauss-Seidel reference to the same residual, the direct LDL^T
+// solve, the plain double-precision SOR baseline (does its descent move?),
+// and the warm re-solve after a local obstacle against a full solve.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -37,17 +39,33 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Largest |U_a - U_b| / max(1, U_b) over cells finite in both, and the number
+// of cells finite in one only.
+struct Diff {
+  double worst = 0;
+  std::size_t support_mismatch = 0;
+};
+Diff max_rel_diff(const planning::LogPotential& a, const planning::LogPotential& b) {
+  Diff d;
+  for (std::size_t i = 0; i < b.u.size(); ++i) {
+    if ((a.u[i] == planning::kInf) != (b.u[i] == planning::kInf)) ++d.support_mismatch;
+    else if (b.u[i] < planning::kInf) d.worst = std::max(d.worst, std::abs(a.u[i] - b.u[i]) / std::max(1.0, b.u[i]));
+  }
+  return d;
+}
+
 int run(const Options& o) {
   std::string dir = o.maps;
   if (dir.empty()) dir = data_subdir(default_data_dir(), "grid/movingai");
   if (dir.empty() || !fs::is_directory(dir)) throw InputError(o.maps, "--maps", "MovingAI folder not found");
   nlohmann::json rows = nlohmann::json::array();
   if (!o.json)
-    std::cout << "residual tolerance " << o.tol << ", " << o.threads << " threads; reference capped at "
-              << o.ref_max_sweeps << " sweeps\n\n"
-              << "| map | cells | direct ms | residual | red-black GS ms (sweeps, residual) | speed-up | plain SOR: "
-                 "U(start), descent steps | re-solve ms (updates, fell back) | Laplace path |\n"
-              << "|---|---|---|---|---|---|---|---|---|\n";
+    std::cout << "residual tolerance " << o.tol << "; red-black GS with " << o.threads << " threads, capped at "
+              << o.ref_max_sweeps << " sweeps; multigrid and direct single-threaded\n\n"
+              << "| map | unknowns | multigrid ms (Newton steps, BiCGStab its) | red-black GS ms (sweeps) | speed-up "
+                 "vs GS | direct ms | speed-up vs direct | max rel. diff MG vs direct | re-solve ms (Newton steps) | "
+                 "re-solve vs full | plain SOR: U(start), descent | Laplace path |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& name : o.names) {
     const std::string path = (fs::path(dir) / (name + ".map")).string();
     const OccupancyGrid g = io::read_movingai_map(path);
@@ -61,9 +79,12 @@ int run(const Options& o) {
     po.residual_tol = o.tol;
     po.threads = o.threads;
 
-    planning::SolveStats sd;
-    planning::LogPotential pot = planning::solve_direct(mask, goal, &sd);
+    planning::SolveStats sm;
+    planning::LogPotential pot = planning::solve_multigrid(mask, goal, po, &sm);
     const planning::Descent d = planning::descend(mask, pot, {start.x() + 0.5, start.y() + 0.5});
+    planning::SolveStats sd;
+    const planning::LogPotential direct = planning::solve_direct(mask, goal, &sd);
+    const Diff diff_direct = max_rel_diff(pot, direct);
 
     // Reference: red-black Gauss-Seidel in log space to the same residual.
     planning::PlanningOptions ref = po;
@@ -82,7 +103,7 @@ int run(const Options& o) {
     const planning::PlainPotential plain = planning::solve_plain_sor(mask, goal, 1e-12, 2000, 1.9);
     const planning::PlainDescent pd = planning::descend_plain(mask, plain, start, goal);
 
-    // Re-solve after a 3x3 obstacle dropped mid-path.
+    // Re-solve after a 3x3 obstacle dropped mid-path, against a full solve.
     std::vector<Eigen::Vector2i> block;
     planning::FreeMask m2 = mask;
     if (d.status == planning::DescentStatus::Reached) {
@@ -96,39 +117,53 @@ int run(const Options& o) {
           block.push_back(q);
         }
     }
-    const planning::SolveStats sw = planning::resolve_warm(m2, block, po, pot);
-    const double speedup = sr.time_ms / sd.time_ms;
+    const planning::SolveStats sw = planning::resolve_multigrid(m2, block, po, pot);
+    const planning::LogPotential full2 = planning::solve_multigrid(m2, goal, po);
+    const Diff diff_resolve = max_rel_diff(pot, full2);
+    const double speedup = sr.time_ms / sm.time_ms;
     nlohmann::json row = {{"map", name},
-                          {"unknowns", sd.unknowns},
+                          {"unknowns", sm.unknowns},
+                          {"multigrid_ms", sm.time_ms},
+                          {"multigrid_residual", sm.residual},
+                          {"multigrid_newton_steps", sm.iterations},
+                          {"multigrid_linear_iterations", sm.linear_iterations},
                           {"direct_ms", sd.time_ms},
                           {"direct_residual", sd.residual},
+                          {"max_rel_diff_multigrid_direct", diff_direct.worst},
+                          {"cells_reachable_in_one_only_multigrid_direct", diff_direct.support_mismatch},
                           {"reference_ms", sr.time_ms},
                           {"reference_sweeps", sr.iterations},
                           {"reference_converged", ref_converged},
-                          {"speedup", speedup},
+                          {"speedup_vs_reference", speedup},
+                          {"speedup_vs_direct", sd.time_ms / sm.time_ms},
                           {"plain_value_at_start", plain.at(start.x(), start.y())},
                           {"plain_descent_steps", pd.steps},
                           {"plain_reached", pd.reached},
                           {"resolve_ms", sw.time_ms},
-                          {"resolve_updates", sw.iterations},
-                          {"resolve_fell_back", sw.fell_back},
+                          {"resolve_newton_steps", sw.iterations},
+                          {"resolve_residual", sw.residual},
+                          {"resolve_max_rel_diff_to_full", diff_resolve.worst},
+                          {"resolve_cells_reachable_in_one_only", diff_resolve.support_mismatch},
                           {"laplace_reached", d.status == planning::DescentStatus::Reached}};
     rows.push_back(row);
     if (!o.json)
-      std::cout << "| " << name << " | " << sd.unknowns << " | " << std::fixed << std::setprecision(1) << sd.time_ms
-                << " | " << std::scientific << std::setprecision(1) << sd.residual << std::fixed << " | "
-                << sr.time_ms << " (" << sr.iterations << ", "
-                << (ref_converged ? "converged" : "NOT converged") << ") | " << (ref_converged ? "" : ">= ")
-                << speedup << "x | " << std::setprecision(17) << plain.at(start.x(), start.y())
-                << std::setprecision(1) << ", " << pd.steps << (pd.reached ? " (reached)" : " (stalled)") << " | "
-                << sw.time_ms << " (" << sw.iterations << (sw.fell_back ? ", yes" : ", no") << ") | "
+      std::cout << "| " << name << " | " << sm.unknowns << " | " << std::fixed << std::setprecision(1) << sm.time_ms
+                << " (" << sm.iterations << ", " << sm.linear_iterations << ") | " << sr.time_ms << " ("
+                << sr.iterations << (ref_converged ? "" : ", NOT converged") << ") | " << (ref_converged ? "" : ">= ")
+                << speedup << "x | " << sd.time_ms << " | " << sd.time_ms / sm.time_ms << "x | " << std::scientific
+                << std::setprecision(1) << sd.residual << " | " << diff_direct.worst << " (" << diff_direct.support_mismatch
+                << ")" << std::fixed << " | " << sw.time_ms << " (" << sw.iterations << ") | " << std::scientific
+                << diff_resolve.worst << " (" << diff_resolve.support_mismatch << ")" << std::fixed << " | "
+                << std::setprecision(17)
+                << plain.at(start.x(), start.y()) << std::setprecision(1) << ", " << pd.steps
+                << (pd.reached ? " (reached)" : " (stalled)") << " | "
                 << (d.status == planning::DescentStatus::Reached ? "reached" : "STALLED") << " |\n";
   }
   if (o.json) std::cout << nlohmann::json{{"tolerance", o.tol}, {"threads", o.threads}, {"rows", rows}}.dump(2) << "\n";
   return 0;
 }
 
-CommandRegistrar reg{"bench-potential", "Potential solvers side by side: direct log-space vs red-black GS vs plain SOR",
+CommandRegistrar reg{"bench-potential", "Potential solvers side by side: multigrid vs red-black GS vs direct vs plain SOR",
                      [](CLI::App& sub) {
                        auto o = std::make_shared<Options>();
                        sub.add_option("--maps", o->maps, "MovingAI folder (default: <data>/grid/movingai)");

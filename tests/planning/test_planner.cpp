@@ -98,7 +98,7 @@ TEST_CASE("robot radius inflates obstacles; re-plan after a new obstacle on the 
     for (int x = 28; x < 32; ++x) block.emplace_back(x, y);
   const PlanResult r2 = planner.add_obstacles_and_replan(block, start);
   REQUIRE_MESSAGE(r2.ok(), r2.message);
-  CHECK(r2.solve.solver == "warm_worklist");
+  CHECK(r2.solve.solver == "multigrid_warm");
   CHECK(r2.solve.time_ms >= 0);
   CHECK(r2.length_m > r1.length_m);
   const ClearanceField raw(inflate(planner.grid(), 0.0));

@@ -19,21 +19,23 @@ FreeMask all_free(int w, int h) {
   return m;
 }
 void block(FreeMask& m, int x, int y) { m.free[std::size_t(y) * m.width + x] = 0; }
-}  // namespace
 
-TEST_CASE("potential of a disc around a point goal is the lattice Green's function a + b ln r") {
-  // psi = 1 at the centre cell, 0 outside radius R. On the 5-point lattice the
-  // harmonic function with a unit point source is the potential kernel
-  // a(x) = (2/pi) ln|x| + (2 gamma + ln 8)/pi + O(|x|^-2) (Spitzer), so
-  // psi(x) = 1 - a(x) / a(R): the analytic a + b ln r with b = -(2/pi)/a(R).
-  const int R = 60, n = 2 * R + 3, c = R + 1;
+// A disc of radius R around the centre cell (R + 1, R + 1).
+FreeMask disc(int R) {
+  const int n = 2 * R + 3, c = R + 1;
   FreeMask m = all_free(n, n);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x)
       if (std::hypot(x - c, y - c) > R) block(m, x, y);
-  SolveStats st;
-  const LogPotential pot = solve_direct(m, {c, c}, &st);
-  CHECK(st.residual < 1e-9);
+  return m;
+}
+
+// Largest |psi - analytic| for 4 <= r <= R - 4. On the 5-point lattice the
+// harmonic function with a unit point source is the potential kernel
+// a(x) = (2/pi) ln|x| + (2 gamma + ln 8)/pi + O(|x|^-2) (Spitzer), so
+// psi(x) = 1 - a(x) / a(R): the analytic a + b ln r with b = -(2/pi)/a(R).
+double disc_error(const LogPotential& pot, int R) {
+  const int n = 2 * R + 3, c = R + 1;
   const double kappa = (2 * 0.57721566490153286 + std::log(8.0)) / M_PI;
   const double aR = 2 / M_PI * std::log(double(R) + 0.5) + kappa;
   double worst = 0;
@@ -41,11 +43,18 @@ TEST_CASE("potential of a disc around a point goal is the lattice Green's functi
     for (int x = 0; x < n; ++x) {
       const double r = std::hypot(x - c, y - c);
       if (r < 4 || r > R - 4) continue;
-      const double psi = std::exp(-pot.at(x, y));
-      const double expect = 1 - (2 / M_PI * std::log(r) + kappa) / aR;
-      worst = std::max(worst, std::abs(psi - expect));
+      worst = std::max(worst, std::abs(std::exp(-pot.at(x, y)) - (1 - (2 / M_PI * std::log(r) + kappa) / aR)));
     }
-  CHECK(worst < 0.01);
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("potential of a disc around a point goal is the lattice Green's function a + b ln r") {
+  const int R = 60;
+  SolveStats st;
+  const LogPotential pot = solve_direct(disc(R), {R + 1, R + 1}, &st);
+  CHECK(st.residual < 1e-9);
+  CHECK(disc_error(pot, R) < 0.01);
 }
 
 TEST_CASE("a one-cell-wide corridor of 3000 cells: plain double SOR stalls, the log potential reaches the goal") {
@@ -127,12 +136,13 @@ TEST_CASE("residual is the relative Laplace residual and both solvers stop below
     }
 }
 
-TEST_CASE("warm re-solve after new obstacles equals a full solve") {
+TEST_CASE("work-list warm re-solve after new obstacles equals a full solve") {
   FreeMask m = all_free(60, 50);
   for (int x = 0; x < 60; ++x) block(m, x, 0), block(m, x, 49);
   for (int y = 0; y < 50; ++y) block(m, 0, y), block(m, 59, y);
   for (int y = 0; y < 35; ++y) block(m, 30, y);  // a wall with a gap at the top
   PlanningOptions o;
+  o.solver = SolverKind::Direct;  // the work list; the multigrid re-solve is tested below
   o.residual_tol = 1e-10;
   o.resolve_budget_per_cell = 1e6;
   LogPotential pot = solve_direct(m, {5, 5});
@@ -181,4 +191,126 @@ TEST_CASE("warm re-solve after new obstacles equals a full solve") {
   resolve_warm(m, added, o, pot);
   CHECK(pot.at(50, 10) == kInf);
   CHECK(pot.at(10, 40) < kInf);
+}
+
+// ---- The multigrid Newton solver (the planner's default) ----
+
+namespace {
+// max |a - b| / max(1, b) over cells, and whether the finite sets agree.
+double rel_diff(const LogPotential& a, const LogPotential& b, bool& same_support) {
+  double worst = 0;
+  same_support = true;
+  for (std::size_t i = 0; i < b.u.size(); ++i) {
+    if ((a.u[i] == kInf) != (b.u[i] == kInf)) same_support = false;
+    else if (b.u[i] < kInf) worst = std::max(worst, std::abs(a.u[i] - b.u[i]) / std::max(1.0, b.u[i]));
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("multigrid: the disc's analytic potential, equal to the direct solve, stopping at the stated residual") {
+  const int R = 60, c = R + 1;
+  const FreeMask m = disc(R);
+  PlanningOptions o;
+  o.residual_tol = 1e-8;
+  SolveStats st;
+  const LogPotential pot = solve_multigrid(m, {c, c}, o, &st);
+  CHECK(st.solver == "multigrid");
+  CHECK(st.residual <= 1e-8);
+  CHECK(max_residual(m, pot) == doctest::Approx(st.residual).epsilon(1e-6));
+  CHECK(disc_error(pot, R) < 0.01);
+  bool same = false;
+  CHECK(rel_diff(pot, solve_direct(m, {c, c}), same) < 1e-6);
+  CHECK(same);
+}
+
+TEST_CASE("multigrid: the 3000-cell one-wide corridor decays at -ln(2 - sqrt 3) per cell and the descent arrives") {
+  const int len = 3000;
+  FreeMask m = all_free(len + 2, 3);
+  for (int x = 0; x < len + 2; ++x) block(m, x, 0), block(m, x, 2);
+  block(m, 0, 1);
+  block(m, len + 1, 1);
+  SolveStats st;
+  const LogPotential pot = solve_multigrid(m, {1, 1}, PlanningOptions{}, &st);
+  CHECK(st.residual <= 1e-6);
+  const double rate = (pot.at(2001, 1) - pot.at(101, 1)) / (2001 - 101);
+  CHECK(rate == doctest::Approx(-std::log(2 - std::sqrt(3.0))).epsilon(1e-9));
+  CHECK(pot.at(len, 1) > 3000);
+  const Descent d = descend(m, pot, {len + 0.5, 1.5});
+  REQUIRE(d.status == DescentStatus::Reached);
+}
+
+TEST_CASE("multigrid: a serpentine maze and a random-wall map equal the direct solve; thread count changes nothing") {
+  const int w = 61, h = 61;
+  FreeMask maze = all_free(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1 || y % 2 == 0) block(maze, x, y);
+  for (int y = 2; y < h - 1; y += 2) maze.free[std::size_t(y) * w + ((y / 2) % 2 ? w - 2 : 1)] = 1;
+  FreeMask rnd = all_free(90, 70);
+  std::mt19937 rng(11);
+  std::bernoulli_distribution wall(0.25);
+  for (int y = 0; y < rnd.height; ++y)
+    for (int x = 0; x < rnd.width; ++x)
+      if (wall(rng)) block(rnd, x, y);
+  rnd.free[10 * 90 + 10] = 1;
+  for (auto [mask, goal] : {std::pair{maze, Eigen::Vector2i(1, 1)}, std::pair{rnd, Eigen::Vector2i(10, 10)}}) {
+    PlanningOptions o;
+    o.residual_tol = 1e-10;
+    o.threads = 1;
+    SolveStats st;
+    const LogPotential mg = solve_multigrid(mask, goal, o, &st);
+    CHECK(st.residual <= 1e-10);
+    bool same = false;
+    CHECK(rel_diff(mg, solve_direct(mask, goal), same) < 1e-8);
+    CHECK(same);  // the same cells are unreachable (+inf)
+    o.threads = 2;
+    CHECK(solve_multigrid(mask, goal, o).u == mg.u);  // bit for bit
+  }
+  const LogPotential pm = solve_multigrid(maze, {1, 1}, PlanningOptions{});
+  CHECK(pm.at(1, h - 2) > 745);  // beyond any double's range as psi
+  CHECK(descend(maze, pm, {1.5, h - 1.5}).status == DescentStatus::Reached);
+}
+
+TEST_CASE("multigrid warm re-solve after new obstacles equals a full solve, including a cut-off region") {
+  FreeMask m = all_free(60, 50);
+  for (int x = 0; x < 60; ++x) block(m, x, 0), block(m, x, 49);
+  for (int y = 0; y < 50; ++y) block(m, 0, y), block(m, 59, y);
+  for (int y = 0; y < 35; ++y) block(m, 30, y);
+  PlanningOptions o;
+  o.residual_tol = 1e-10;
+  LogPotential pot = solve_multigrid(m, {5, 5}, o);
+  REQUIRE(pot.solver_cache);
+  auto check_equal_full = [&] {
+    bool same = false;
+    CHECK(rel_diff(pot, solve_direct(m, {5, 5}), same) < 1e-8);
+    CHECK(same);
+  };
+  std::vector<Eigen::Vector2i> added;
+  for (int y = 38; y < 42; ++y)  // in the gap: the flux into the whole right room changes
+    for (int x = 28; x < 33; ++x) {
+      block(m, x, y);
+      added.emplace_back(x, y);
+    }
+  const SolveStats st = resolve_multigrid(m, added, o, pot);
+  CHECK(st.solver == "multigrid_warm");
+  CHECK_FALSE(st.fell_back);
+  CHECK(st.residual <= 1e-10);
+  check_equal_full();
+  added.clear();
+  for (int y = 35; y < 49; ++y) {  // close the gap: the right half is cut off
+    if (m.is_free(30, y)) added.emplace_back(30, y);
+    block(m, 30, y);
+  }
+  o.solver = SolverKind::Multigrid;
+  const SolveStats st2 = resolve_warm(m, added, o, pot);  // dispatches to the multigrid re-solve
+  CHECK(st2.solver == "multigrid_warm");
+  CHECK(pot.at(50, 10) == kInf);
+  CHECK(pot.at(10, 40) < kInf);
+  check_equal_full();
+  // A potential without the kept hierarchy (e.g. from the direct solver) gets a full solve.
+  LogPotential bare = solve_direct(m, {5, 5});
+  const SolveStats st3 = resolve_multigrid(m, {}, o, bare);
+  CHECK(st3.fell_back);
+  CHECK(st3.residual <= 1e-10);
 }

@@ -37,12 +37,28 @@ double max_residual(const FreeMask& mask, const LogPotential& pot) {
 
 LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats) {
-  return opts.solver == SolverKind::Direct ? solve_direct(mask, goal, stats)
-                                           : solve_red_black_sor(mask, goal, opts, stats);
+  switch (opts.solver) {
+    case SolverKind::Direct: {
+      // The LDL^T factor itself underflows in long corridors (fill entries
+      // are products of ~0.27 per cell), so the direct solve is not log-safe
+      // on mazes: say so instead of planning on a wrong field.
+      SolveStats st;
+      LogPotential pot = solve_direct(mask, goal, &st);
+      if (!(st.residual <= opts.residual_tol))
+        throw RuntimeError("planning: the direct solve reached residual " + std::to_string(st.residual) +
+                           " only (its factor underflows on long corridors); use solver: multigrid");
+      if (stats) *stats = st;
+      return pot;
+    }
+    case SolverKind::RedBlackSor: return solve_red_black_sor(mask, goal, opts, stats);
+    case SolverKind::Multigrid: break;
+  }
+  return solve_multigrid(mask, goal, opts, stats);
 }
 
 SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
                         const PlanningOptions& opts, LogPotential& pot) {
+  if (opts.solver == SolverKind::Multigrid) return resolve_multigrid(mask, newly_blocked, opts, pot);
   const auto t0 = std::chrono::steady_clock::now();
   SolveStats st;
   st.solver = "warm_worklist";

@@ -21,6 +21,7 @@
 // Laplace equation relative to the cell's own value.
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,13 @@ namespace tagalong::planning {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// State a solver keeps with its potential so that a re-solve can reuse it
+// (the multigrid hierarchy). Shared between copies; a solver that finds none,
+// or one for another map or goal, builds it again.
+struct SolverCache {
+  virtual ~SolverCache() = default;
+};
+
 struct LogPotential {
   int width = 0, height = 0;
   Eigen::Vector2i goal{0, 0};
@@ -41,12 +49,14 @@ struct LogPotential {
     return (ix < 0 || iy < 0 || ix >= width || iy >= height) ? kInf : u[std::size_t(iy) * width + ix];
   }
   bool reachable(int ix, int iy) const { return at(ix, iy) < kInf; }
+  std::shared_ptr<SolverCache> solver_cache;  // may be null
 };
 
 struct SolveStats {
-  std::string solver;        // "direct", "red_black_sor", "warm_worklist"
+  std::string solver;        // "direct", "red_black_sor", "warm_worklist", "multigrid", "multigrid_warm"
   double residual = 0;       // max relative residual at the end (see above)
-  long iterations = 0;       // sweeps (SOR), cell updates (worklist), 1 (direct)
+  long iterations = 0;       // sweeps (SOR), cell updates (worklist), 1 (direct), Newton steps (multigrid)
+  long linear_iterations = 0;  // multigrid: BiCGStab iterations over all Newton steps
   std::size_t unknowns = 0;  // free cells connected to the goal, goal excluded
   double time_ms = 0;
   bool fell_back = false;    // warm re-solve gave up and did a full solve
@@ -64,6 +74,10 @@ LogPotential goal_only_potential(const FreeMask& mask, Eigen::Vector2i goal);
 LogPotential solve_direct(const FreeMask& mask, Eigen::Vector2i goal, SolveStats* stats = nullptr);
 LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                                  SolveStats* stats = nullptr);
+// The fast solver: Newton on the log-space equation with a multigrid-
+// preconditioned linear solve per step (see log_potential_multigrid.cpp).
+LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
+                             SolveStats* stats = nullptr);
 LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats = nullptr);
 
@@ -71,6 +85,10 @@ LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const P
 // its previous values: cells are relaxed (log-space Gauss-Seidel) only where
 // their residual exceeds the tolerance, spreading outward from the change.
 // Falls back to a full solve when the change is not local (budget exceeded).
+// With the multigrid solver: Newton from the previous U on the kept hierarchy.
+SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
+                             const PlanningOptions& opts, LogPotential& pot);
+// The work-list re-solve (the multigrid one when opts.solver is Multigrid).
 SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
                         const PlanningOptions& opts, LogPotential& pot);
 

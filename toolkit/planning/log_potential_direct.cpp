@@ -1,4 +1,5 @@
-// Direct solve of the 5-point Laplace equation, exact to rounding on any map.
+// Direct solve of the 5-point Laplace equation (a baseline since the
+// multigrid solver; see the limit at the end of this comment).
 //
 // How the range problem is avoided: the matrix A (4 on the diagonal, -1 per
 // free 4-neighbour, over the free cells connected to the goal) is a symmetric
@@ -10,6 +11,12 @@
 // hence accurate to a few ulps relative in every entry however small. We run
 // them in an extended-exponent number (a double mantissa and an integer power
 // of two), which never underflows, and convert to U = -ln psi at the end.
+//
+// Limit (found in session 2 on MovingAI's maze512-1-0): the factor L itself
+// is computed in plain double, and its fill entries along a long corridor are
+// products of ~0.27 per cell, so they underflow to 0 after ~550 cells of
+// elimination. Cells beyond that come out as +inf (no path) or inaccurate;
+// max_residual() shows it (inf), and solve_potential() refuses such a field.
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>

@@ -6,12 +6,12 @@
 
 namespace tagalong::planning {
 
-enum class SolverKind { Direct, RedBlackSor };
+enum class SolverKind { Multigrid, Direct, RedBlackSor };
 
 struct PlanningOptions {
   double robot_radius_m = 0.25;     // obstacles are inflated by this much
   bool unknown_is_obstacle = true;  // never plan through unmapped cells
-  SolverKind solver = SolverKind::Direct;
+  SolverKind solver = SolverKind::Multigrid;
   // Stop when every free cell's relative residual |1 - (sum of neighbours)/(4 psi)|
   // (= the log-space change a Gauss-Seidel update would make) is below this.
   double residual_tol = 1e-6;
@@ -26,6 +26,10 @@ struct PlanningOptions {
   // Warm re-solve: relax only where the residual exceeds the tolerance; fall back
   // to a full solve after this many cell updates per free cell.
   double resolve_budget_per_cell = 10.0;
+  // Multigrid Newton: give up (RuntimeError) after this many Newton steps;
+  // each step's linear solve stops at this relative residual.
+  int newton_max_steps = 60;
+  double newton_linear_rel = 1e-3;
 
   static PlanningOptions from_yaml(const ConfigReader& cfg);
 };
