@@ -118,6 +118,7 @@ mapping:
     max_range_clear_m: 10.0   # no-return beams clear this far, never prove see-through
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
+    followed_person_radius_m: 0.4  # beams ending this near the tracked target mark nothing
     margin_m: 2.0
 
 # --- planning: Laplace potential (section 5) ---

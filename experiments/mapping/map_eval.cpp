@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "experiments/mapping/removal_check.hpp"
 
 namespace tagalong::eval {
 
@@ -21,7 +22,7 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
   }
   out.scans = log.scans.size();
   for (const auto m : matchers) {
-    const mapping::TrajectoryResult t = mapping::build_trajectory(log, m, opt);
+    const mapping::TrajectoryResult t = mapping::build_trajectory(log, m, opt, [&log](std::size_t k) { return followed_person_at(log, k); });
     MethodEval e;
     e.name = mapping::matcher_name(m);
     e.rpe1 = relative_pose_error(t.poses, log.reference_poses, 1);
@@ -30,6 +31,8 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
     e.ms_per_pair = t.ms_per_pair();
     e.iterations_mean = t.iterations_mean;
     e.warnings = t.warnings;
+    e.poses = t.poses;
+    e.reports = t.reports;
     out.methods.push_back(e);
   }
   return out;

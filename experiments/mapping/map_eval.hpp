@@ -17,6 +17,8 @@ struct MethodEval {
   double ms_per_pair = 0;
   double iterations_mean = 0;
   mapping::TrajectoryWarnings warnings;
+  std::vector<Pose2> poses;                   // the estimated trajectory
+  std::vector<mapping::PairReport> reports;   // per pair, when matched
 };
 
 struct LogEval {

@@ -11,6 +11,8 @@
 #include "core/error.hpp"
 #include "experiments/mapping/map_eval.hpp"
 #include "experiments/mapping/mapping_config.hpp"
+#include "experiments/mapping/removal_check.hpp"
+#include "experiments/mapping/worst_pairs.hpp"
 #include "io/log_reader.hpp"
 
 namespace tagalong {
@@ -22,6 +24,8 @@ struct MapEvalOptions {
   std::string config;
   std::size_t max_scans = 0;
   bool no_pcl = false;
+  std::size_t worst = 0;
+  std::string dump_dir;
 };
 
 int run_map_eval(const MapEvalOptions& o) {
@@ -33,12 +37,23 @@ int run_map_eval(const MapEvalOptions& o) {
   int failed = 0, done = 0;
   for (const auto& path : o.logs) {
     eval::LogEval le;
+    std::vector<std::pair<std::string, eval::RemovalCheck>> removal;
     try {
       io::LogReadOptions ro;
       ro.max_scans = o.max_scans;
       const Log log = io::read_log(path, ro);
       std::cerr << "[map-eval] " << log.info.name << ": " << log.scans.size() << " scans\n";
       le = eval::evaluate_log(log, opt, matchers);
+      // Simulated logs know which beam hit which person: the moving-object
+      // figure, at the true poses (the removal alone) and on our ICP's map.
+      if (!log.truth.empty()) {
+        removal.emplace_back("true_poses", eval::check_moving_object_removal(log, opt.grid));
+        removal.emplace_back("icp", eval::check_moving_object_removal(log, opt.grid, &le.methods[1].poses));
+        if (!removal.front().second.available) removal.clear();
+      }
+      if (o.worst > 0 || !o.dump_dir.empty())
+        eval::report_worst_pairs(log, le.log, le.methods[1], le.methods[0], o.worst ? o.worst : 10, o.dump_dir,
+                                 std::cerr);
     } catch (const std::exception& e) {
       ++failed;
       std::cerr << "map-eval: " << path << ": " << e.what() << " (skipped)\n";
@@ -70,6 +85,20 @@ int run_map_eval(const MapEvalOptions& o) {
                     m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
                     m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg);
     }
+    for (const auto& [name, rc] : removal) {
+      jl["moving_objects"][name] = {{"person_cells", rc.person_cells},
+                                    {"person_occupied", rc.person_occupied},
+                                    {"followed_person_occupied", rc.target_occupied},
+                                    {"person_occupied_without_removal", rc.person_occupied_raw},
+                                    {"wall_cells", rc.wall_cells},
+                                    {"wall_present_fraction", rc.wall_fraction()},
+                                    {"wall_within_one_cell_fraction", rc.wall_near_fraction()}};
+      if (!o.json)
+        std::printf("moving objects, map at %-10s: person cells occupied %zu of %zu (%zu of them the followed person; without removal %zu; target 0), "
+                    "wall cells present %.1f %% (within one cell %.1f %%; target >= 98 %%)\n",
+                    name == "icp" ? "our ICP" : "true poses", rc.person_occupied, rc.person_cells,
+                    rc.target_occupied, rc.person_occupied_raw, 100.0 * rc.wall_fraction(), 100.0 * rc.wall_near_fraction());
+    }
     if (!o.json && le.methods.size() > 2 && le.methods[1].ms_per_pair > 0)
       std::printf("icp is %.1fx faster than pcl_icp per pair\n", le.methods[2].ms_per_pair / le.methods[1].ms_per_pair);
     j["logs"].push_back(jl);
@@ -89,6 +118,8 @@ CommandRegistrar reg{"map-eval",
                        sub.add_option("--config", o->config, "Config file (default: configs/paper.yaml)");
                        sub.add_option("--max-scans", o->max_scans, "Only the first N scans of each log");
                        sub.add_flag("--no-pcl", o->no_pcl, "Skip the PCL baseline");
+                       sub.add_option("--worst", o->worst, "List our ICP's N worst consecutive pairs (stderr)");
+                       sub.add_option("--dump", o->dump_dir, "Draw the worst pairs as PNGs into this folder");
                        return [o] { return run_map_eval(*o); };
                      }};
 

@@ -1,34 +1,55 @@
 #include "experiments/mapping/removal_check.hpp"
 
+#include <map>
 #include <set>
 
 namespace tagalong::eval {
 
-RemovalCheck check_moving_object_removal(const Log& log, const mapping::OccupancyOptions& opt) {
+std::vector<Eigen::Vector2d> followed_person_at(const Log& log, std::size_t k) {
+  if (k >= log.truth.size() || !log.truth[k].target) return {};
+  return {Eigen::Vector2d(log.truth[k].target->x_m, log.truth[k].target->y_m)};
+}
+
+RemovalCheck check_moving_object_removal(const Log& log, const mapping::OccupancyOptions& opt,
+                                         const std::vector<Pose2>* map_poses) {
   RemovalCheck rc;
   if (log.truth.size() != log.scans.size() || log.scans.empty()) return rc;
-  std::vector<Pose2> poses;
+  if (map_poses && map_poses->size() != log.scans.size()) return rc;
+  std::vector<Pose2> poses, built;
   for (const auto& t : log.truth) poses.push_back(t.robot_world);
-  mapping::LogOddsMap m = mapping::LogOddsMap::for_trajectory(poses, opt);
-  std::set<std::pair<int, int>> person, wall;
+  if (map_poses) {
+    const Pose2 anchor = poses.front() * map_poses->front().inverse();
+    for (const auto& p : *map_poses) built.push_back(anchor * p);
+  } else {
+    built = poses;
+  }
+  mapping::LogOddsMap m = mapping::LogOddsMap::for_trajectory(built, opt);
+  std::map<std::pair<int, int>, int> person;  // cell -> last person id hit there
+  std::set<std::pair<int, int>> wall;
   for (std::size_t k = 0; k < log.scans.size(); ++k) {
     const LaserScan& s = log.scans[k];
-    m.integrate(s, poses[k]);
+    m.integrate(s, built[k], followed_person_at(log, k));
     const auto& owner = log.truth[k].beam_owner;
     if (owner.size() != s.size()) continue;
+    ++rc.scans;
     const Pose2 sensor = poses[k] * s.mount;
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (!s.is_valid(i) || s.ranges_m[i] > opt.max_map_range_m) continue;
       const Eigen::Vector2i c = m.cell_of(sensor * s.point(i));
-      (owner[i] >= 0 ? person : wall).insert({c.x(), c.y()});
+      if (owner[i] >= 0)
+        person[{c.x(), c.y()}] = owner[i];
+      else
+        wall.insert({c.x(), c.y()});
     }
   }
-  rc.available = true;
+  rc.available = rc.scans > 0;  // beam owners are the truth this needs
   const OccupancyGrid stat = m.static_map(), raw = m.raw_map();
-  for (const auto& c : person) {
+  for (const auto& [c, id] : person) {
     if (wall.count(c) || !stat.in_bounds(c.first, c.second)) continue;
     ++rc.person_cells;
-    rc.person_occupied += stat.at(c.first, c.second) == Cell::Occupied;
+    const bool occ = stat.at(c.first, c.second) == Cell::Occupied;
+    rc.person_occupied += occ;
+    rc.target_occupied += occ && id == 0;
     rc.person_occupied_raw += raw.at(c.first, c.second) == Cell::Occupied;
   }
   for (const auto& c : wall) {

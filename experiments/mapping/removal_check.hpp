@@ -10,8 +10,10 @@ namespace tagalong::eval {
 
 struct RemovalCheck {
   bool available = false;          // the log has truth poses and beam owners
+  std::size_t scans = 0;
   std::size_t person_cells = 0;    // hit by a person beam, never by a world beam
   std::size_t person_occupied = 0; // of those, occupied in the static map
+  std::size_t target_occupied = 0;      // ... of those, the followed person's (id 0)
   std::size_t person_occupied_raw = 0;  // ... in the map without removal
   std::size_t wall_cells = 0;      // hit by a world beam
   std::size_t wall_present = 0;    // of those, occupied in the static map
@@ -20,6 +22,17 @@ struct RemovalCheck {
   double wall_near_fraction() const { return wall_cells ? double(wall_near) / double(wall_cells) : 0.0; }
 };
 
-RemovalCheck check_moving_object_removal(const Log& log, const mapping::OccupancyOptions& opt);
+// Where the followed person is at scan k (robot base frame), as the tracker
+// would report it: on a simulated log the truth stands in for the tracker.
+// Empty when unknown (real logs: the map then relies on subtraction alone).
+std::vector<Eigen::Vector2d> followed_person_at(const Log& log, std::size_t k);
+
+// The map is built at the true poses, or at `map_poses` (an estimated
+// trajectory, e.g. our ICP's) when given: those are first anchored to the
+// truth at the first scan, so the estimate's drift counts against the figure.
+// The cells a person or the static world was hit in always come from the
+// true poses.
+RemovalCheck check_moving_object_removal(const Log& log, const mapping::OccupancyOptions& opt,
+                                         const std::vector<Pose2>* map_poses = nullptr);
 
 }  // namespace tagalong::eval

@@ -6,6 +6,9 @@
 
 #include "experiments/mapping/made_scene.hpp"
 #include "experiments/mapping/removal_check.hpp"
+#include "experiments/sim/scenario.hpp"
+#include "experiments/sim/simulator.hpp"
+#include "mapping/trajectory_builder.hpp"
 #include "io/log_hdf5.hpp"
 #include "io/map_io.hpp"
 #include "test_support.hpp"
@@ -51,4 +54,30 @@ TEST_CASE("tagalong map and map-eval on a made HDF5 log") {
   log.truth.clear();
   io::write_log_hdf5(log, dir.file("noref.h5"));
   CHECK(test::run_tagalong("map-eval " + dir.file("noref.h5")) == 2);
+}
+
+TEST_CASE("Simulated paper corridor: no person cell in the static map, wall cells present") {
+  sim::SimOptions so;
+  so.camera = false;
+  const Log log = sim::simulate(
+      sim::load_scenario((std::filesystem::path(TAGALONG_SOURCE_DIR) / "configs/scenarios/paper_corridor.yaml").string()),
+      1, so);
+  REQUIRE(!log.truth.empty());
+  mapping::OccupancyOptions opt;
+  const auto rc = eval::check_moving_object_removal(log, opt);
+  REQUIRE(rc.available);
+  CHECK(rc.person_cells > 500);
+  CHECK(rc.person_occupied == 0);
+  CHECK(rc.wall_near_fraction() >= 0.98);
+  // The target stands still at the end and is never seen through: without
+  // its tracked position it would stay as a wall (the check can fail).
+  opt.followed_person_radius_m = 0;
+  const auto bare = eval::check_moving_object_removal(log, opt);
+  CHECK(bare.target_occupied > 0);
+  // Our ICP's map, with the followed person left out of the match: no
+  // person cell either.
+  const auto t = mapping::build_trajectory(log, mapping::Matcher::PlIcp, {},
+                                           [&log](std::size_t k) { return eval::followed_person_at(log, k); });
+  const auto on_icp = eval::check_moving_object_removal(log, mapping::OccupancyOptions{}, &t.poses);
+  CHECK(on_icp.person_occupied == 0);
 }

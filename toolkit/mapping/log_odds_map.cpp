@@ -82,6 +82,15 @@ void LogOddsMap::trace(const Eigen::Vector2d& from, const Eigen::Vector2d& to, d
 }
 
 std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose) {
+  return integrate(scan, robot_pose, {});
+}
+
+std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose,
+                                  const std::vector<Eigen::Vector2d>& people_base) {
+  std::vector<Eigen::Vector2d> people;  // world frame
+  for (const auto& p : people_base)
+    if (p.allFinite()) people.push_back(robot_pose * p);
+  const double r2_person = opt_.followed_person_radius_m * opt_.followed_person_radius_m;
   const Pose2 sensor = robot_pose * scan.mount;
   if (!std::isfinite(sensor.x_m) || !std::isfinite(sensor.y_m) || !std::isfinite(sensor.theta_rad)) return 0;
   const Eigen::Vector2d o = sensor.translation();
@@ -105,7 +114,16 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
       const double len = std::min<double>(max_range ? scan.range_max_m : r, max_range ? opt_.max_range_clear_m : reach);
       clear_only.push_back({o + len * dir, 0.0});
     } else {
-      with_hit.push_back({o + double(r) * dir, 1.0 - opt_.see_through_margin_m / std::max<double>(r, 1e-3)});
+      const Eigen::Vector2d end = o + double(r) * dir;
+      bool on_person = false;
+      for (const auto& p : people) on_person = on_person || (end - p).squaredNorm() <= r2_person;
+      if (on_person) {
+        // Free space up to the person, nothing about the cells at and behind.
+        const double len = std::max(0.0, double(r) - opt_.followed_person_radius_m);
+        if (len > 0) clear_only.push_back({o + len * dir, 0.0});
+      } else {
+        with_hit.push_back({end, 1.0 - opt_.see_through_margin_m / std::max<double>(r, 1e-3)});
+      }
     }
     ++used;
   }

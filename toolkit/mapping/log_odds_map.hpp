@@ -30,6 +30,10 @@ struct OccupancyOptions {
   // and the cell held a moving object. A wall is hit again before pose noise
   // lets this many grazing beams through it.
   int min_see_through = 3;
+  // Beams ending within this distance of the followed person (whose position
+  // the tracker knows) clear up to the person and mark nothing: a person who
+  // stands still until the log ends is never seen through, yet is no wall.
+  double followed_person_radius_m = 0.4;
   double margin_m = 2.0;           // grid bounds: trajectory box grown by max range + this
 };
 
@@ -44,6 +48,10 @@ class LogOddsMap {
   // places the sensor). Invalid beams are ignored; max-range beams clear
   // without marking. Returns the number of beams used.
   std::size_t integrate(const LaserScan& scan, const Pose2& robot_pose);
+  // The same, with beams ending near any of `people_base` (positions in the
+  // robot base frame, e.g. the tracked target) treated as described at
+  // `followed_person_radius_m`.
+  std::size_t integrate(const LaserScan& scan, const Pose2& robot_pose, const std::vector<Eigen::Vector2d>& people_base);
 
   // Moving objects removed.
   OccupancyGrid static_map() const;

@@ -61,7 +61,23 @@ std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt
   return inc;
 }
 
-TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt) {
+namespace {
+// The scan with the beams that hit one of `people` (base frame) made invalid.
+LaserScan without_people(const LaserScan& scan, const std::vector<Eigen::Vector2d>& people, double radius_m) {
+  LaserScan s = scan;
+  if (s.valid.size() != s.size()) s.valid.assign(s.size(), 1);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.valid[i] || !std::isfinite(s.ranges_m[i])) continue;
+    const Eigen::Vector2d p = s.mount * s.point(i);
+    for (const auto& q : people)
+      if ((p - q).squaredNorm() <= radius_m * radius_m) s.valid[i] = 0;
+  }
+  return s;
+}
+}  // namespace
+
+TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt,
+                                  const PeopleAt& followed_person) {
   TrajectoryResult res;
   res.matcher = matcher;
   const std::size_t n = log.scans.size();
@@ -73,23 +89,35 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
   if (log.scan_odometry.size() == n && finite(log.scan_odometry[0])) res.poses[0] = log.scan_odometry[0];
   if (matcher != Matcher::Odometry && n > 1) {
     ScanPoints prev;
+    res.reports.assign(n, PairReport());
     double ms = 0;
     long iters = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const double t0 = thread_cpu_ms();
-      ScanPoints cur = prepare_scan(log.scans[k], opt.points);
+      const std::vector<Eigen::Vector2d> people = followed_person ? followed_person(k) : std::vector<Eigen::Vector2d>{};
+      ScanPoints cur = people.empty() ? prepare_scan(log.scans[k], opt.points)
+                                      : prepare_scan(without_people(log.scans[k], people, opt.grid.followed_person_radius_m),
+                                                     opt.points);
       if (k > 0) {
+        PairReport& rep = res.reports[k];
         Pose2 u = odo[k];
         bool ok = false;
         const bool enough = int(cur.size()) >= opt.icp.min_correspondences &&
                             int(prev.size()) >= opt.icp.min_correspondences;
         if (!enough) {
+          rep.failure = "too few valid beams";
           ++res.warnings.bad_scans;
           note(res.messages, "scan " + std::to_string(k) + ": too few valid beams (" + std::to_string(cur.size()) +
                                  "), step on odometry");
         } else if (matcher == Matcher::PlIcp) {
           const PlIcpResult r = match_plicp(prev, cur, odo[k], opt.icp);
           iters += r.iterations;
+          rep.degenerate = r.degenerate;
+          rep.hypotheses = r.hypotheses_tried;
+          rep.iterations = r.iterations;
+          rep.inlier_fraction = r.inlier_fraction;
+          rep.residual_m = r.residual_m;
+          rep.failure = r.failure;
           if (r.ok) {
             u = r.motion;
             ok = true;
@@ -103,6 +131,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             u = r.motion;
             ok = true;
           } else {
+            rep.failure = "PCL ICP did not converge";
             note(res.messages, "scan " + std::to_string(k) + ": PCL ICP did not converge, step on odometry");
           }
         }
@@ -113,12 +142,14 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
           // Without trusted odometry there is nothing to bound the match by.
           if (!finite(u) || (trusted[k] && (corr.translation().norm() > opt.max_correction_m ||
                                             std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg))) {
+            rep.failure = "correction beyond bounds";
             note(res.messages, "scan " + std::to_string(k) + ": match too far from odometry, step on odometry");
             u = odo[k];
             ok = false;
           }
         }
         if (!ok && enough) ++res.warnings.match_failed;
+        rep.matched = ok;
         res.increments[k] = u;
       }
       prev = std::move(cur);

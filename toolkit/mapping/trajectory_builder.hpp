@@ -3,8 +3,10 @@
 // against the previous scan. Bad input (a scan with too few valid beams, no
 // overlap, an odometry jump, no odometry at all) is counted and warned, and
 // the builder carries on with odometry alone for that step.
+#include <functional>
 #include <string>
 #include <vector>
+#include <Eigen/Core>
 
 #include "core/log.hpp"
 #include "mapping/mapping_options.hpp"
@@ -23,6 +25,15 @@ struct TrajectoryWarnings {
   std::size_t total() const { return no_odometry + odometry_jumps + bad_scans + match_failed; }
 };
 
+// What the matcher said about one scan pair (k-1 -> k), for diagnosis.
+struct PairReport {
+  bool matched = false;     // the match was used (ok and within the correction bounds)
+  bool degenerate = false;
+  int hypotheses = 0, iterations = 0;
+  double inlier_fraction = 0, residual_m = 0;
+  std::string failure;      // why the step fell back to odometry
+};
+
 struct TrajectoryResult {
   Matcher matcher = Matcher::Odometry;
   std::vector<Pose2> poses;       // robot pose per scan, first at the origin... or the first odometry pose
@@ -32,6 +43,7 @@ struct TrajectoryResult {
   double iterations_mean = 0;     // PLICP only
   TrajectoryWarnings warnings;
   std::vector<std::string> messages;  // first few warnings in words
+  std::vector<PairReport> reports;    // per scan k >= 1 (size = poses.size(); PLICP / PCL only)
   double ms_per_pair() const { return pairs ? match_ms / double(pairs) : 0.0; }
 };
 
@@ -42,6 +54,12 @@ std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt
 
 // Poses start at the log's first odometry pose (else the origin) so that the
 // trajectory lies in the odometry frame.
-TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt = {});
+// `followed_person(k)`, when given, says where the followed person is at scan
+// k (robot base frame; the tracker knows): beams ending within
+// opt.grid.followed_person_radius_m of it are left out of the match, or the
+// person walking ahead would pull the pose along with them.
+using PeopleAt = std::function<std::vector<Eigen::Vector2d>(std::size_t)>;
+TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt = {},
+                                  const PeopleAt& followed_person = {});
 
 }  // namespace tagalong::mapping

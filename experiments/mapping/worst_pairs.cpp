@@ -1,0 +1,82 @@
+#include "experiments/mapping/worst_pairs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace tagalong::eval {
+namespace {
+
+struct PairError {
+  std::size_t k = 0;
+  double t_m = 0, r_deg = 0;
+  double score() const { return std::max(t_m / 0.2, r_deg / 5.0); }
+};
+
+PairError error_of(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t k) {
+  const Pose2 e = ref[k - 1].between(ref[k]).inverse() * est[k - 1].between(est[k]);
+  return {k, e.translation().norm(), std::abs(e.theta_rad) * 180.0 / M_PI};
+}
+
+// Reference scan grey, current scan at the reference motion green, at the
+// odometry seed blue, at the estimate red; 100 px per metre around the robot.
+void draw_pair(const Log& log, std::size_t k, const Pose2& ref_motion, const Pose2& odo_motion,
+               const Pose2& est_motion, const std::string& path) {
+  const int size = 1000;
+  const double px_per_m = 50.0;
+  cv::Mat img(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto draw = [&](const LaserScan& s, const Pose2& base, const cv::Scalar& col) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!s.is_valid(i) || (s.range_max_m > 0 && s.ranges_m[i] >= s.range_max_m)) continue;
+      const Eigen::Vector2d p = base * (s.mount * s.point(i));
+      const cv::Point q(int(size / 2 + p.x() * px_per_m), int(size / 2 - p.y() * px_per_m));
+      cv::circle(img, q, 2, col, cv::FILLED);
+    }
+  };
+  draw(log.scans[k - 1], Pose2(), cv::Scalar(120, 120, 120));
+  draw(log.scans[k], odo_motion, cv::Scalar(255, 80, 0));
+  draw(log.scans[k], ref_motion, cv::Scalar(0, 170, 0));
+  draw(log.scans[k], est_motion, cv::Scalar(0, 0, 230));
+  cv::circle(img, cv::Point(size / 2, size / 2), 4, cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::imwrite(path, img);
+}
+
+}  // namespace
+
+void report_worst_pairs(const Log& log, const std::string& log_name, const MethodEval& method,
+                        const MethodEval& odometry, std::size_t count, const std::string& dump_dir, std::ostream& out) {
+  const auto& ref = log.reference_poses;
+  const std::size_t n = std::min({method.poses.size(), ref.size(), odometry.poses.size()});
+  std::vector<PairError> errs;
+  for (std::size_t k = 1; k < n; ++k) errs.push_back(error_of(method.poses, ref, k));
+  std::sort(errs.begin(), errs.end(), [](const PairError& a, const PairError& b) { return a.score() > b.score(); });
+  if (errs.size() > count) errs.resize(count);
+  if (!dump_dir.empty()) std::filesystem::create_directories(dump_dir);
+  char line[512];
+  out << "worst " << errs.size() << " pairs of " << method.name << " on " << log_name
+      << " (k: error m/deg, odometry error m/deg, reference step m/deg, matcher report)\n";
+  for (const auto& e : errs) {
+    const PairError o = error_of(odometry.poses, ref, e.k);
+    const Pose2 rm = ref[e.k - 1].between(ref[e.k]);
+    std::snprintf(line, sizeof line, "  %6zu: %.3f / %6.2f | odo %.3f / %6.2f | step %.2f / %6.1f", e.k, e.t_m,
+                  e.r_deg, o.t_m, o.r_deg, rm.translation().norm(), rm.theta_rad * 180.0 / M_PI);
+    out << line;
+    if (e.k < method.reports.size()) {
+      const auto& r = method.reports[e.k];
+      std::snprintf(line, sizeof line, " | %s inl %.2f res %.3f hyp %d it %d%s %s", r.matched ? "used" : "ODOM",
+                    r.inlier_fraction, r.residual_m, r.hypotheses, r.iterations, r.degenerate ? " DEGEN" : "",
+                    r.failure.c_str());
+      out << line;
+    }
+    out << "\n";
+    if (!dump_dir.empty())
+      draw_pair(log, e.k, rm, odometry.poses[e.k - 1].between(odometry.poses[e.k]),
+                method.poses[e.k - 1].between(method.poses[e.k]),
+                (std::filesystem::path(dump_dir) / (log_name + "_pair" + std::to_string(e.k) + ".png")).string());
+  }
+}
+
+}  // namespace tagalong::eval
