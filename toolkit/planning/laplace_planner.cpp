@@ -15,6 +15,7 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::GoalInvalid: return "goal_invalid";
     case PlanStatus::NoPath: return "no_path";
     case PlanStatus::Stalled: return "stalled";
+    case PlanStatus::SolverFailed: return "solver_failed";
   }
   return "?";
 }
@@ -45,7 +46,14 @@ PlanResult LaplacePlanner::plan(const Eigen::Vector2d& start_m, const Eigen::Vec
   }
   SolveStats solve;
   if (!have_pot_ || pot_.goal != goal) {
-    pot_ = solve_potential(mask_, goal, opts_, &solve);
+    try {
+      pot_ = solve_potential(mask_, goal, opts_, &solve);
+    } catch (const RuntimeError& e) {  // did not converge: a clean failure, not a wrong field
+      have_pot_ = false;
+      r.status = PlanStatus::SolverFailed;
+      r.message = e.what();
+      return r;
+    }
     have_pot_ = true;
     last_solve_ = solve;
   } else {
@@ -79,7 +87,14 @@ PlanResult LaplacePlanner::add_obstacles_and_replan(const std::vector<Eigen::Vec
     have_pot_ = false;
     return res;
   }
-  last_solve_ = resolve_warm(mask_, newly, opts_, pot_);
+  try {
+    last_solve_ = resolve_warm(mask_, newly, opts_, pot_);
+  } catch (const RuntimeError& e) {
+    have_pot_ = false;
+    res.status = PlanStatus::SolverFailed;
+    res.message = e.what();
+    return res;
+  }
   return descend_from(from_m, last_solve_);
 }
 

@@ -15,7 +15,7 @@
 
 namespace tagalong::planning {
 
-enum class PlanStatus { Ok, StartInvalid, GoalInvalid, NoPath, Stalled };
+enum class PlanStatus { Ok, StartInvalid, GoalInvalid, NoPath, Stalled, SolverFailed };
 const char* to_string(PlanStatus s);
 
 struct PlanResult {
