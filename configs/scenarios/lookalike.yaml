@@ -9,8 +9,10 @@ world:
 people:
   - role: target
     clothes: {shirt: [200, 60, 30], trousers: [40, 40, 60]}
+    appearance: inria
     path: [{x_m: 2.0, y_m: 0.35}, {x_m: 12.0, y_m: 0.35, speed_mps: 0.36}]
   - role: pedestrian
     clothes: {shirt: [200, 60, 30], trousers: [40, 40, 60]}
+    appearance: like_target  # the target's own look: its cut-out, or its clothes
     path: [{x_m: 2.8, y_m: -0.45}, {x_m: 13.0, y_m: -0.45, speed_mps: 0.37}]
 robot: {x_m: 0.5, y_m: 0.0}

@@ -14,9 +14,11 @@ world:
 people:
   - role: target
     clothes: {shirt: [150, 40, 160], trousers: [40, 40, 40]}
+    appearance: inria
     path: [{x_m: 2.0, y_m: 0.0}, {x_m: 12.0, y_m: 0.0, speed_mps: 0.36}]
   - role: pedestrian
     clothes: {shirt: [90, 90, 95], trousers: [40, 50, 70]}
+    appearance: inria
     start_s: 10.5
     leave_at_end: true
     path:

@@ -15,6 +15,7 @@ people:
   - role: target
     height_m: 1.72
     clothes: {shirt: [190, 40, 40], trousers: [40, 45, 60]}
+    appearance: inria
     path:
       - {x_m: 2.0, y_m: 0.0}
       - {x_m: 8.0, y_m: 0.2, speed_mps: 0.38}
@@ -22,12 +23,14 @@ people:
   - role: pedestrian
     height_m: 1.65
     clothes: {shirt: [60, 140, 70], trousers: [70, 60, 50]}
+    appearance: inria
     start_s: 6
     leave_at_end: true
     path: [{x_m: 19.0, y_m: -0.6}, {x_m: 0.8, y_m: -0.6, speed_mps: 1.1}]
   - role: pedestrian
     height_m: 1.80
     clothes: {shirt: [220, 220, 210], trousers: [30, 30, 35]}
+    appearance: inria
     start_s: 20
     leave_at_end: true
     path: [{x_m: 19.0, y_m: 0.6}, {x_m: 0.8, y_m: 0.6, speed_mps: 0.9}]

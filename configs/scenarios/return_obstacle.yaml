@@ -11,5 +11,6 @@ world:
 people:
   - role: target
     clothes: {shirt: [210, 120, 30], trousers: [40, 40, 60]}
+    appearance: inria
     path: [{x_m: 2.0, y_m: 0.0}, {x_m: 11.0, y_m: 0.0, speed_mps: 0.38}]
 robot: {x_m: 0.5, y_m: 0.0, return_home: true}

@@ -11,5 +11,6 @@ world:
 people:
   - role: target
     clothes: {shirt: [40, 160, 60], trousers: [50, 50, 60]}
+    appearance: inria
     path: [{x_m: 2.0, y_m: 0.2}, {x_m: 12.0, y_m: 0.2, speed_mps: 0.36}]
 robot: {x_m: 0.5, y_m: 0.0}

@@ -138,6 +138,14 @@ std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::ve
     if (!p.exists) continue;
     const FigureStyle& st = styles[i];
     const double H = st.height_m;
+    if (st.cutout && !st.cutout->bgra.empty()) {
+      // A real person: one upright picture, feet on the floor, as wide as its aspect says.
+      const double aspect = double(st.cutout->bgra.cols) / st.cutout->bgra.rows;
+      const std::size_t before = out.size();
+      add(p.pos_m.x(), p.pos_m.y(), aspect * H, 0.0, H, st.clothes.shirt, false, int(i), 4, 0);
+      if (out.size() > before) out.back().cut = st.cutout.get();
+      continue;
+    }
     const Clothes& c = st.clothes;
     // Proportions of an adult: legs to 47 %, torso to 82 %, head above.
     for (const auto& leg : p.legs_m) add(leg.x(), leg.y(), 0.13, 0.0, 0.47 * H, c.trousers, false, int(i), 0, 0);
@@ -177,6 +185,14 @@ std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::ve
 }
 
 namespace {
+// Alpha (0..255) of a cut-out billboard at pixel (u, v), nearest sample.
+inline int cut_alpha(const Billboard& b, int u, int v) {
+  const cv::Mat& m = b.cut->bgra;
+  const int x = std::clamp(int((u + 0.5 - b.u0) / (b.u1 - b.u0) * m.cols), 0, m.cols - 1);
+  const int y = std::clamp(int((v + 0.5 - b.v0) / (b.v1 - b.v0) * m.rows), 0, m.rows - 1);
+  return m.ptr<cv::Vec4b>(y)[x][3];
+}
+
 // Calls f(u, v) for every pixel of the billboard inside the image.
 template <typename F>
 void raster(const Billboard& b, int W, int H, F&& f) {
@@ -198,6 +214,51 @@ void raster(const Billboard& b, int W, int H, F&& f) {
 }
 }  // namespace
 
+namespace {
+// Draws a cut-out person (billboard part 4) with lighting `shade`, clipped
+// per column by the wall depth `wall_depth(u)`.
+template <typename WallDepth>
+void draw_cutout(const Billboard& b, float shade, WallDepth&& wall_depth, cv::Mat& img) {
+  const int W = img.cols, H = img.rows;
+  // Shrink the picture to about the figure's size first (area averaging, no
+  // aliasing), then sample it bilinearly per pixel; enlarge by sampling only.
+  const cv::Mat& src0 = b.cut->bgra;
+  const double bw = b.u1 - b.u0, bh = b.v1 - b.v0;
+  thread_local cv::Mat small;
+  const cv::Mat* src = &src0;
+  if (bh < src0.rows) {
+    cv::resize(src0, small, cv::Size(std::max(1, int(std::lround(bw))), std::max(1, int(std::lround(bh)))), 0, 0,
+               cv::INTER_AREA);
+    src = &small;
+  }
+  const double sx = src->cols / bw, sy = src->rows / bh;
+  const int u0 = std::max(0, int(std::ceil(b.u0 - 0.5))), u1 = std::min(W - 1, int(std::floor(b.u1 - 0.5)));
+  const int v0 = std::max(0, int(std::ceil(b.v0 - 0.5))), v1 = std::min(H - 1, int(std::floor(b.v1 - 0.5)));
+  const int cw = src->cols, ch = src->rows;
+  for (int v = v0; v <= v1; ++v) {
+    const double y = std::clamp((v + 0.5 - b.v0) * sy - 0.5, 0.0, ch - 1.0);
+    const int y0 = int(y), y1 = std::min(y0 + 1, ch - 1);
+    const float fy = float(y - y0);
+    const cv::Vec4b* r0 = src->ptr<cv::Vec4b>(y0);
+    const cv::Vec4b* r1 = src->ptr<cv::Vec4b>(y1);
+    cv::Vec3b* out = img.ptr<cv::Vec3b>(v);
+    for (int u = u0; u <= u1; ++u) {
+      if (b.depth_m >= wall_depth(u)) continue;  // behind the wall in this column
+      const double x = std::clamp((u + 0.5 - b.u0) * sx - 0.5, 0.0, cw - 1.0);
+      const int x0 = int(x), x1 = std::min(x0 + 1, cw - 1);
+      const float fx = float(x - x0);
+      float px[4];
+      for (int c = 0; c < 4; ++c)
+        px[c] = (1 - fy) * ((1 - fx) * r0[x0][c] + fx * r0[x1][c]) + fy * ((1 - fx) * r1[x0][c] + fx * r1[x1][c]);
+      const float a = px[3] * (1.0f / 255.0f);
+      if (a <= 0.004f) continue;
+      // Blend at the mask edge: the soft alpha mixes the person into what is behind.
+      for (int c = 0; c < 3; ++c) out[u][c] = sat8f(a * std::min(px[c] * shade, 255.0f) + (1 - a) * out[u][c]);
+    }
+  }
+}
+}  // namespace
+
 void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& figs, std::size_t n_people,
                            std::vector<PersonState*>& states) const {
   const int W = cam_.intrinsics().width_px, H = cam_.intrinsics().height_px;
@@ -212,7 +273,7 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
   for (const Billboard& b : figs) {
     const short id = short(b.owner >= 0 ? b.owner : -2);
     raster(b, W, H, [&](int u, int v) {
-      if (b.depth_m < cols[u].depth_m) ids.at<short>(v, u) = id;
+      if (b.depth_m < cols[u].depth_m && (!b.cut || cut_alpha(b, u, v) >= 128)) ids.at<short>(v, u) = id;
     });
     if (b.owner < 0) continue;
     const int o = b.owner;
@@ -231,7 +292,8 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
     cv::Mat own = cv::Mat::zeros(clip.size(), CV_8U);
     for (const Billboard& b : figs)
       if (b.owner == int(p)) raster(b, W, H, [&](int u, int v) {
-          if (clip.contains({u, v})) own.at<std::uint8_t>(v - clip.y, u - clip.x) = 1;
+          if (clip.contains({u, v}) && (!b.cut || cut_alpha(b, u, v) >= 128))
+            own.at<std::uint8_t>(v - clip.y, u - clip.x) = 1;
         });
     total[p] = cv::countNonZero(own);
     visible[p] = cv::countNonZero(ids(clip) == short(p));
@@ -339,6 +401,13 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
   cv::Mat img;
   cv::resize(bg, img, cv::Size(W, H), 0, 0, cv::INTER_LINEAR);
   for (const Billboard& b : figs) {
+    if (b.cut) {
+      const double lx = view.cx_w + b.depth_m * view.fx, ly = view.cy_w + b.depth_m * view.fy;
+      // Crops are a little darker than the lit corridor: 1.15 brings them level.
+      const float shade = float(1.15 * light(lx, ly) / (1 + 0.03 * b.depth_m));
+      draw_cutout(b, shade, [&](int u) { return cols[u].depth_m; }, img);
+      continue;
+    }
     const double uc = 0.5 * (b.u0 + b.u1), hw = std::max(0.5 * (b.u1 - b.u0), 1e-9);
     const double vh = std::max(b.v1 - b.v0, 1e-9);
     // Lighting at the figure; cylinder-like shading across it; cloth texture.
@@ -359,6 +428,7 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
   (void)styles;
   return img;
 }
+
 
 CameraFrame encode_frame(const cv::Mat& bgr, double stamp_s, int quality) {
   CameraFrame f;

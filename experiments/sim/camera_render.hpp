@@ -12,6 +12,7 @@
 #include "core/camera_model.hpp"
 #include "core/log.hpp"
 #include "core/pose2.hpp"
+#include "experiments/sim/inria_cutout.hpp"
 #include "experiments/sim/person_motion.hpp"
 #include "experiments/sim/ray_caster.hpp"
 #include "experiments/sim/scenario.hpp"
@@ -20,11 +21,12 @@
 namespace tagalong::sim {
 
 // How one person looks: procedural clothes, or a real cut-out (BGRA, alpha =
-// person mask) drawn over the figure's box.
+// person mask) drawn upright over the figure's box, feet on the floor, head
+// at height_m, width from the cut-out's aspect.
 struct FigureStyle {
   Clothes clothes;
   double height_m = 1.7;
-  cv::Mat cutout;  // empty = procedural
+  std::shared_ptr<const Cutout> cutout;  // null = procedural
 };
 
 // One upright, camera-facing rectangle (or ellipse) of a figure.
@@ -34,7 +36,8 @@ struct Billboard {
   Rgb colour;
   bool ellipse = false;
   int owner;                    // person id, or -1 for obstacles
-  int part = 0;                 // 0 leg, 1 torso, 2 head, 3 obstacle
+  int part = 0;                 // 0 leg, 1 torso, 2 head, 3 obstacle, 4 cut-out person
+  const Cutout* cut = nullptr;  // part 4: the picture; its alpha is the figure's shape
 };
 
 CameraModel camera_model(const CameraSpec& spec);

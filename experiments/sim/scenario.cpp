@@ -111,8 +111,8 @@ void read_world(const ConfigReader& w, Scenario& s) {
 }
 
 PersonSpec read_person(const ConfigReader& p, std::size_t index) {
-  p.allow_only({"role", "height_m", "body_radius_m", "clothes", "appearance", "path", "start_s", "leave_at_end",
-                "trajectory"});
+  p.allow_only({"role", "height_m", "body_radius_m", "clothes", "appearance", "inria_crop", "path", "start_s",
+                "leave_at_end", "trajectory"});
   PersonSpec ps;
   ps.field = p.key_path("");
   ps.field.pop_back();  // "people[i]." -> "people[i]"
@@ -130,8 +130,12 @@ PersonSpec read_person(const ConfigReader& p, std::size_t index) {
   ps.clothes.skin = read_rgb(cl, "skin", ps.clothes.skin);
   ps.clothes.hair = read_rgb(cl, "hair", ps.clothes.hair);
   p.get("appearance", ps.appearance);
-  if (ps.appearance != "procedural" && ps.appearance != "inria")
-    p.fail("appearance", "must be procedural or inria");
+  if (ps.appearance != "procedural" && ps.appearance != "inria" && ps.appearance != "like_target")
+    p.fail("appearance", "must be procedural, inria or like_target");
+  if (ps.appearance == "like_target" && index == 0) p.fail("appearance", "the target cannot look like itself");
+  p.get("inria_crop", ps.inria_crop);
+  if (!ps.inria_crop.empty() && ps.appearance != "inria") p.fail("inria_crop", "needs appearance: inria");
+  if (ps.inria_crop.find('/') != std::string::npos) p.fail("inria_crop", "a file name in inria/pos, not a path");
   p.get("start_s", ps.start_s);
   non_negative(p, "start_s", ps.start_s);
   p.get("leave_at_end", ps.leave_at_end);

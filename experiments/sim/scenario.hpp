@@ -34,7 +34,11 @@ struct PersonSpec {
   double height_m = 1.7;
   double body_radius_m = 0.2;  // footprint used to check paths against walls
   Clothes clothes;
-  std::string appearance = "procedural";  // or "inria": a real crop's clothes where the data is present
+  // "procedural" (clothes colours), "inria" (a person cut out of a real INRIA
+  // crop where ../shared/data/inria/pos is present; procedural otherwise, with
+  // a message) or "like_target" (a look-alike: the target's own appearance).
+  std::string appearance = "procedural";
+  std::string inria_crop;  // file name in inria/pos; "" = drawn from the seed
   std::vector<Waypoint> waypoints;
   double start_s = 0;
   bool leave_at_end = false;

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "experiments/sim/appearance.hpp"
 #include "experiments/sim/camera_render.hpp"
 #include "experiments/sim/laser_sim.hpp"
 #include "experiments/sim/robot_motion.hpp"
@@ -129,7 +130,7 @@ std::string rgb_text(const Rgb& c) {
 }  // namespace
 
 Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
-  const SimWorld w = build_sim_world(s, opt);
+  SimWorld w = build_sim_world(s, opt);
   const GridRayCaster caster(w.world.grid);
   LaserScene scene{&caster, &w.world.obstacles, 0.5 * s.gait.leg_diameter_m};
   Rng laser_rng(derive_seed(seed, 1));
@@ -160,9 +161,17 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
   std::optional<CameraRenderer> renderer;
   std::vector<FigureStyle> styles;
   if (s.camera.enabled) {
+    const Appearance look = choose_appearance(
+        s, opt.data_dir.empty() ? std::string() : (fs::path(opt.data_dir) / "inria" / "pos").string(), seed,
+        w.world.obstacles);
+    styles = look.styles;
+    std::string labels;
+    for (const auto& l : look.labels) labels += (labels.empty() ? "" : ";") + l;
+    at["appearance"] = labels;
+    at["target_shirt_rgb"] = rgb_text(styles[0].clothes.shirt);
+    at["target_trousers_rgb"] = rgb_text(styles[0].clothes.trousers);
     log.camera = camera_model(s.camera);
     renderer.emplace(w.world, caster, *log.camera, s.camera.lighting_variation, derive_seed(seed, 3));
-    for (const PersonSpec& p : w.specs) styles.push_back({p.clothes, p.height_m, {}});
   }
   double next_frame_s = 0;
 

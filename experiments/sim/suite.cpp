@@ -124,6 +124,8 @@ SuiteItem suite_item(const SuiteSpec& suite, const std::vector<Scenario>& famili
       p.clothes.shirt = random_colour(rng, true);
       p.clothes.trousers = random_colour(rng, false);
       p.height_m = 1.55 + 0.35 * U(rng);
+      // Real appearance where the family uses it (each walker gets its own crop).
+      if (s.people.front().appearance == "inria") p.appearance = "inria";
       const bool towards = U(rng) < 0.5;
       const double y0 = (2 * U(rng) - 1) * half, y1 = (2 * U(rng) - 1) * half;
       const double x0 = towards ? L - 0.5 : 0.5 + 0.5 * U(rng), x1 = towards ? 0.5 : L - 0.5;
