@@ -135,6 +135,7 @@ LogBench bench_log(double duration_s) {
     std::vector<FigureStyle> styles;
     for (const auto& p : w.specs) styles.push_back({p.clothes, p.height_m, {}});
     std::vector<PersonPose> poses;
+    cv::Mat img;
     const int n = 30;
     double render = 0, encode = 0, boxes = 0;
     for (int k = 0; k < n; ++k) {
@@ -149,7 +150,7 @@ LogBench bench_log(double duration_s) {
       for (auto& x : st) ptr.push_back(&x);
       r.boxes(robot, figs, poses.size(), ptr);
       double b = now_s();
-      const cv::Mat img = r.render(robot, figs, poses, styles, t);
+      r.render_into(robot, figs, img);
       double c = now_s();
       encode_frame(img, t, s.camera.jpeg_quality);
       double d = now_s();

@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/error.hpp"
+
 namespace tagalong::sim {
 
 namespace {
@@ -41,12 +43,15 @@ CameraModel camera_model(const CameraSpec& s) {
   m.y_m = s.y_m;
   m.z_m = s.z_m;
   m.yaw_rad = s.yaw_rad;
+  m.pitch_rad = s.pitch_rad;
+  m.roll_rad = s.roll_rad;
   return CameraModel(CameraModel::from_fov(s.width_px, s.height_px, s.hfov_rad), m);
 }
 
 CameraRenderer::CameraRenderer(const World& world, const GridRayCaster& grid, const CameraModel& cam,
                                double lighting_variation, std::uint64_t seed)
-    : world_(world), grid_(grid), cam_(cam), lighting_(lighting_variation) {
+    : world_(world), grid_(grid), cam_(cam), view_cam_(cam), lighting_(lighting_variation) {
+  setup_tilt();
   cv::RNG rng(seed);
   lamp_phase_ = rng.uniform(0.0, 3.0);
   noise_.create(256, 256, CV_32F);
@@ -72,6 +77,61 @@ CameraRenderer::CameraRenderer(const World& world, const GridRayCaster& grid, co
   }
 }
 
+void CameraRenderer::setup_tilt() {
+  const CameraMount& m = cam_.mount();
+  if (m.pitch_rad == 0 && m.roll_rad == 0) return;
+  // Rotating a camera about its optical centre maps its picture by the
+  // homography K R K^-1, exactly. So a tilted camera renders through a level
+  // one (same centre, same yaw, same focal length; large enough to hold
+  // every ray the tilted one sees) whose picture is then warped.
+  tilted_ = true;
+  CameraMount lm = m;
+  lm.pitch_rad = lm.roll_rad = 0;
+  const CameraIntrinsics& kr = cam_.intrinsics();
+  const CameraModel level_probe(kr, lm);
+  const Eigen::Vector3d t(m.x_m, m.y_m, m.z_m);
+  Eigen::Matrix3d Rt_real, Rt_level;  // base axes in camera coordinates (R^T)
+  for (int i = 0; i < 3; ++i) {
+    Rt_real.col(i) = cam_.base_to_camera(t + Eigen::Vector3d::Unit(i));
+    Rt_level.col(i) = level_probe.base_to_camera(t + Eigen::Vector3d::Unit(i));
+  }
+  const Eigen::Matrix3d level_to_real = Rt_real * Rt_level.transpose();  // ray in level coords -> real coords
+  double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
+  for (int c = 0; c < 4; ++c) {
+    const double u = (c & 1) ? kr.width_px : 0, v = (c & 2) ? kr.height_px : 0;
+    const Eigen::Vector3d ray_r((u - 0.5 - kr.cx_px) / kr.fx_px, (v - 0.5 - kr.cy_px) / kr.fy_px, 1.0);
+    const Eigen::Vector3d ray_l = level_to_real.transpose() * ray_r;
+    if (ray_l.z() < 0.1) throw RuntimeError("camera tilted too far to render through a level camera");
+    umin = std::min(umin, kr.fx_px * ray_l.x() / ray_l.z());
+    umax = std::max(umax, kr.fx_px * ray_l.x() / ray_l.z());
+    vmin = std::min(vmin, kr.fy_px * ray_l.y() / ray_l.z());
+    vmax = std::max(vmax, kr.fy_px * ray_l.y() / ray_l.z());
+  }
+  CameraIntrinsics kv = kr;
+  kv.width_px = std::min(4096, int(std::ceil(umax - umin)) + 4);
+  kv.height_px = std::min(4096, int(std::ceil(vmax - vmin)) + 4);
+  kv.cx_px = -umin + 2;
+  kv.cy_px = -vmin + 2;
+  view_cam_ = CameraModel(kv, lm);
+  Eigen::Matrix3d Kr, Kv;
+  Kr << kr.fx_px, 0, kr.cx_px, 0, kr.fy_px, kr.cy_px, 0, 0, 1;
+  Kv << kv.fx_px, 0, kv.cx_px, 0, kv.fy_px, kv.cy_px, 0, 0, 1;
+  const Eigen::Matrix3d Hm = Kr * level_to_real * Kv.inverse();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) level_to_real_(r, c) = Hm(r, c);
+}
+
+cv::Rect2d CameraRenderer::to_real(const cv::Rect2d& r) const {
+  if (!tilted_) return r;
+  const std::vector<cv::Point2d> in{{r.x, r.y}, {r.x + r.width, r.y}, {r.x, r.y + r.height},
+                                    {r.x + r.width, r.y + r.height}};
+  std::vector<cv::Point2d> out;
+  cv::perspectiveTransform(in, out, level_to_real_);
+  double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
+  for (const auto& p : out) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
 float CameraRenderer::light(double x, double y) const {
   // Ceiling lamps every 3 m along x (and y, for maps that are not corridors);
   // tabulated, as it is looked up for every floor pixel.
@@ -87,7 +147,7 @@ void CameraRenderer::columns(const Pose2& robot, std::vector<Column>& cols) cons
     cols = cache_;
     return;
   }
-  columns_uncached(robot, cols, cam_.intrinsics());
+  columns_uncached(robot, cols, view_cam_.intrinsics());
   cache_ = cols;
   cache_pose_ = robot;
   cache_valid_ = true;
@@ -95,7 +155,7 @@ void CameraRenderer::columns(const Pose2& robot, std::vector<Column>& cols) cons
 
 void CameraRenderer::columns_uncached(const Pose2& robot, std::vector<Column>& cols,
                                       const CameraIntrinsics& k) const {
-  const View v = view_of(robot, cam_);
+  const View v = view_of(robot, view_cam_);
   cols.resize(k.width_px);
   for (int u = 0; u < k.width_px; ++u) {
     const double xn = (u - k.cx_px) / k.fx_px;
@@ -119,8 +179,8 @@ void CameraRenderer::columns_uncached(const Pose2& robot, std::vector<Column>& c
 
 std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::vector<PersonPose>& people,
                                                const std::vector<FigureStyle>& styles, double t_s) const {
-  const CameraIntrinsics& k = cam_.intrinsics();
-  const View v = view_of(robot, cam_);
+  const CameraIntrinsics& k = view_cam_.intrinsics();
+  const View v = view_of(robot, view_cam_);
   std::vector<Billboard> out;
   auto add = [&](double x, double y, double width, double z0, double z1, Rgb col, bool ell, int owner, int part,
                  double depth_bias) {
@@ -261,7 +321,7 @@ void draw_cutout(const Billboard& b, float shade, WallDepth&& wall_depth, cv::Ma
 
 void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& figs, std::size_t n_people,
                            std::vector<PersonState*>& states) const {
-  const int W = cam_.intrinsics().width_px, H = cam_.intrinsics().height_px;
+  const int W = view_cam_.intrinsics().width_px, H = view_cam_.intrinsics().height_px;
   thread_local std::vector<Column> cols;
   columns(robot, cols);
   thread_local cv::Mat ids;
@@ -304,7 +364,8 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
     s->box_x_px = s->box_y_px = s->box_w_px = s->box_h_px = 0;
     s->visible_fraction = 0;
     if (!any[p] || total[p] <= 0 || visible[p] <= 0) continue;
-    const cv::Rect2d r = box[p] & cv::Rect2d(0, 0, W, H);
+    const cv::Rect2d r = to_real(box[p]) & cv::Rect2d(0, 0, cam_.intrinsics().width_px, cam_.intrinsics().height_px);
+    if (r.width <= 0 || r.height <= 0) continue;
     s->box_x_px = float(r.x);
     s->box_y_px = float(r.y);
     s->box_w_px = float(r.width);
@@ -314,12 +375,26 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
 }
 
 cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>& figs,
-                               const std::vector<PersonPose>& people, const std::vector<FigureStyle>& styles,
-                               double t_s) const {
-  (void)t_s;
-  const CameraIntrinsics& k = cam_.intrinsics();
+                               const std::vector<PersonPose>&, const std::vector<FigureStyle>&, double) const {
+  cv::Mat img;
+  render_into(robot, figs, img);
+  return img;
+}
+
+void CameraRenderer::render_into(const Pose2& robot, const std::vector<Billboard>& figs, cv::Mat& out) const {
+  // A tilted camera: the level picture, then the homography of the rotation.
+  thread_local cv::Mat level;
+  cv::Mat& img = tilted_ ? level : out;
+  render_level(robot, figs, img);
+  if (tilted_)
+    cv::warpPerspective(level, out, level_to_real_, cv::Size(cam_.intrinsics().width_px, cam_.intrinsics().height_px),
+                        cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+}
+
+void CameraRenderer::render_level(const Pose2& robot, const std::vector<Billboard>& figs, cv::Mat& img) const {
+  const CameraIntrinsics& k = view_cam_.intrinsics();
   const int W = k.width_px, H = k.height_px;
-  const View view = view_of(robot, cam_);
+  const View view = view_of(robot, view_cam_);
   thread_local std::vector<Column> cols;
   columns(robot, cols);
   // Floor, walls and ceiling are smooth: rendered at half resolution and
@@ -332,8 +407,12 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
   kh.fy_px = 0.5 * k.fy_px;
   kh.cx_px = 0.5 * (k.cx_px + 0.5) - 0.5;
   kh.cy_px = 0.5 * (k.cy_px + 0.5) - 0.5;
+  // Half-resolution column i is centred on full-resolution columns 2i and
+  // 2i + 1: it takes the wall of column 2i (a quarter of a half-resolution
+  // pixel off, invisible in the smooth background) instead of casting again.
   thread_local std::vector<Column> half_cols;
-  columns_uncached(robot, half_cols, kh);
+  half_cols.resize(kh.width_px);
+  for (int i = 0; i < kh.width_px; ++i) half_cols[i] = cols[std::min(2 * i, W - 1)];
   thread_local cv::Mat bg;
   bg.create(kh.height_px, kh.width_px, CV_8UC3);
   auto background = [&](const CameraIntrinsics& k, int W, int H, const std::vector<Column>& cols, cv::Mat& img) {
@@ -398,7 +477,6 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
   }
   };
   background(kh, kh.width_px, kh.height_px, half_cols, bg);
-  cv::Mat img;
   cv::resize(bg, img, cv::Size(W, H), 0, 0, cv::INTER_LINEAR);
   for (const Billboard& b : figs) {
     if (b.cut) {
@@ -424,9 +502,6 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
       img.at<cv::Vec3b>(v, u) = cv::Vec3b(sat8(b.colour.b * s), sat8(b.colour.g * s), sat8(b.colour.r * s));
     });
   }
-  (void)people;
-  (void)styles;
-  return img;
 }
 
 

@@ -1,10 +1,11 @@
 #pragma once
-// The simulated camera: a level pinhole camera (core CameraModel, pitch and
-// roll zero) that renders floor, walls and ceiling by casting one ray per
-// image column through the grid (textured, with lamps along the corridor and
+// The simulated camera: a pinhole camera (core CameraModel) that renders
+// floor, walls and ceiling by casting one ray per image column through the grid (textured, with lamps along the corridor and
 // distance falloff), then obstacles and people as upright figures in
 // painter's order (far to near), clipped per column by the wall depth. The
-// same figure geometry gives the truth boxes and visible fractions.
+// same figure geometry gives the truth boxes and visible fractions. A pitched
+// or rolled camera is rendered through a level one and warped by the
+// rotation's homography (exact for a rotation about the optical centre).
 #include <cstdint>
 #include <vector>
 #include <opencv2/core.hpp>
@@ -58,8 +59,13 @@ class CameraRenderer {
   cv::Mat render(const Pose2& robot_world, const std::vector<Billboard>& figs,
                  const std::vector<PersonPose>& people, const std::vector<FigureStyle>& styles,
                  double t_s) const;
+  // The same into `img` (reused between frames: no 1 MB allocation per frame).
+  void render_into(const Pose2& robot_world, const std::vector<Billboard>& figs, cv::Mat& img) const;
 
   const CameraModel& camera() const { return cam_; }
+  // The level camera the picture is rendered through (= camera() unless the
+  // camera is pitched or rolled); billboards are in its pixels.
+  const CameraModel& view_camera() const { return view_cam_; }
 
  private:
   struct Column {
@@ -69,6 +75,9 @@ class CameraRenderer {
     bool x_face;
   };
   void columns(const Pose2& robot_world, std::vector<Column>& cols) const;
+  void setup_tilt();
+  cv::Rect2d to_real(const cv::Rect2d& level_box) const;  // bounding box in the real picture
+  void render_level(const Pose2& robot_world, const std::vector<Billboard>& figs, cv::Mat& img) const;
   void columns_uncached(const Pose2& robot_world, std::vector<Column>& cols, const CameraIntrinsics& k) const;
   // One renderer serves one run on one thread; the cache is not shared.
   mutable std::vector<Column> cache_;
@@ -79,7 +88,9 @@ class CameraRenderer {
 
   const World& world_;
   const GridRayCaster& grid_;
-  CameraModel cam_;
+  CameraModel cam_, view_cam_;
+  bool tilted_ = false;
+  cv::Matx33d level_to_real_ = cv::Matx33d::eye();  // homography, level pixels -> real pixels
   double lighting_;
   double lamp_phase_;
   cv::Mat noise_;   // 256 x 256 CV_32F texture around 1.0

@@ -253,8 +253,8 @@ Scenario parse_scenario(const ConfigReader& cfg) {
   positive(l, "height_m", s.laser.height_m);
 
   const ConfigReader c = cfg.child("camera");
-  c.allow_only({"enabled", "width_px", "height_px", "hfov_deg", "x_m", "y_m", "z_m", "yaw_deg", "rate_hz",
-                "jpeg_quality", "lighting_variation"});
+  c.allow_only({"enabled", "width_px", "height_px", "hfov_deg", "x_m", "y_m", "z_m", "yaw_deg", "pitch_deg",
+                "roll_deg", "rate_hz", "jpeg_quality", "lighting_variation"});
   CameraSpec& cs = s.camera;
   c.get("enabled", cs.enabled);
   c.get("width_px", cs.width_px);
@@ -264,6 +264,12 @@ Scenario parse_scenario(const ConfigReader& cfg) {
   c.get("y_m", cs.y_m);
   c.get("z_m", cs.z_m);
   cs.yaw_rad = get_deg(c, "yaw_deg", 0.0);
+  cs.pitch_rad = get_deg(c, "pitch_deg", 0.0);
+  cs.roll_rad = get_deg(c, "roll_deg", 0.0);
+  // Beyond these the level camera the picture is rendered through would need
+  // to see behind itself.
+  if (std::abs(cs.pitch_rad) > 45 * kDeg) c.fail("pitch_deg", "must be within +-45 deg");
+  if (std::abs(cs.roll_rad) > 30 * kDeg) c.fail("roll_deg", "must be within +-30 deg");
   c.get("rate_hz", cs.rate_hz);
   c.get("jpeg_quality", cs.jpeg_quality);
   c.get("lighting_variation", cs.lighting_variation);

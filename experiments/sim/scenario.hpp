@@ -62,6 +62,9 @@ struct CameraSpec {
   int width_px = 640, height_px = 480;
   double hfov_rad = 70.0 * M_PI / 180.0;  // paper: about 70 deg
   double x_m = 0.05, y_m = 0.0, z_m = 0.8, yaw_rad = 0.0;  // 800 mm above the floor (paper)
+  // Tilt (pitch down positive, roll about the optical axis): the paper gives
+  // none; level by default.
+  double pitch_rad = 0.0, roll_rad = 0.0;
   double rate_hz = 10.0;
   int jpeg_quality = 85;
   double lighting_variation = 0.25;  // share of brightness that varies along the corridor

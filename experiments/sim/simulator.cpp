@@ -174,6 +174,7 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
     renderer.emplace(w.world, caster, *log.camera, s.camera.lighting_variation, derive_seed(seed, 3));
   }
   double next_frame_s = 0;
+  cv::Mat frame_bgr;  // reused for every frame
 
   log.scans.reserve(n_scans);
   log.truth.reserve(n_scans);
@@ -243,7 +244,8 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
       for (const PersonState& o : tf.others)
         if (o.visible_fraction > 0) tf.other_in_view = true;
       if (opt.camera && t >= next_frame_s - 1e-9) {
-        log.frames.push_back(encode_frame(renderer->render(rp, figs, poses, styles, t), t, s.camera.jpeg_quality));
+        renderer->render_into(rp, figs, frame_bgr);
+        log.frames.push_back(encode_frame(frame_bgr, t, s.camera.jpeg_quality));
         next_frame_s += 1.0 / s.camera.rate_hz;
       }
     }

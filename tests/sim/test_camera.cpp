@@ -140,3 +140,55 @@ TEST_CASE("the nearer person hides the farther one (painter's order)") {
   CHECK(hidden.box_w_px == 0.0f);
   CHECK(hidden.visible_fraction == 0.0f);
 }
+
+TEST_CASE("a pitched and rolled camera renders a known 3-D point at its projected pixel") {
+  Scene s;
+  s.world.obstacles.push_back({Obstacle::Shape::Cylinder, 4.0, 0.7, 0, 0, 0, 0.15, 1.0, {230, 20, 20}});
+  const Pose2 robot(0, 0, 0);
+  for (const auto& [pitch_deg, roll_deg] : std::vector<std::pair<double, double>>{{12, 0}, {8, 6}, {-10, -4}}) {
+    CameraSpec spec;
+    spec.pitch_rad = pitch_deg * M_PI / 180;
+    spec.roll_rad = roll_deg * M_PI / 180;
+    const CameraModel cam = camera_model(spec);
+    CameraRenderer r(s.world, *s.grid, cam, 0.0, 1);
+    const cv::Mat img = r.render(robot, r.figures(robot, {}, {}, 0.0), {}, {}, 0.0);
+    REQUIRE(img.cols == 640);
+    REQUIRE(img.rows == 480);
+    // The bin's front at three heights lands on red pixels of the tilted picture...
+    for (double z : {0.2, 0.5, 0.8}) {
+      const auto uv = cam.project({4.0 - 0.15, 0.7, z});
+      REQUIRE(uv);
+      const cv::Vec3b px = img.at<cv::Vec3b>(int(std::lround(uv->y())), int(std::lround(uv->x())));
+      CHECK(px[2] > 120);
+      CHECK(px[1] < 60);
+    }
+    // ...while the level camera would put it elsewhere (the tilt matters).
+    const auto level = s.cam.project({3.85, 0.7, 0.5});
+    const auto tilted = cam.project({3.85, 0.7, 0.5});
+    CHECK(std::hypot(level->x() - tilted->x(), level->y() - tilted->y()) > 30);
+    // The red pixels' centre is the projection of the bin's visible centre.
+    cv::Mat red;
+    cv::inRange(img, cv::Scalar(0, 0, 120), cv::Scalar(80, 80, 255), red);
+    const cv::Moments mo = cv::moments(red, true);
+    REQUIRE(mo.m00 > 100);
+    const auto centre = cam.project({3.85, 0.7, 0.5});
+    CHECK(std::abs(mo.m10 / mo.m00 - centre->x()) < 3.0);
+    CHECK(std::abs(mo.m01 / mo.m00 - centre->y()) < 3.0);
+    // The floor point below it back-projects through the tilted model.
+    const auto foot = cam.project({3.85, 0.7, 0.0});
+    const auto back = cam.backproject_to_plane(*foot, 0.0);
+    REQUIRE(back);
+    CHECK(back->x() == doctest::Approx(3.85).epsilon(1e-9));
+  }
+  // A person's truth box under pitch: top at the head, bottom at the feet.
+  CameraSpec spec;
+  spec.pitch_rad = 10 * M_PI / 180;
+  const CameraModel cam = camera_model(spec);
+  CameraRenderer r(s.world, *s.grid, cam, 0.0, 1);
+  const std::vector<PersonPose> people{standing(3.0, 0.2)};
+  PersonState st;
+  std::vector<PersonState*> states{&st};
+  r.boxes(robot, r.figures(robot, people, {style({20, 200, 20})}, 0.0), 1, states);
+  CHECK(st.box_y_px == doctest::Approx(cam.project({3.0, 0.2, 1.7})->y()).epsilon(0.01));
+  CHECK(st.box_y_px + st.box_h_px == doctest::Approx(cam.project({3.0, 0.2, 0.0})->y()).epsilon(0.01));
+}
