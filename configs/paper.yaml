@@ -50,9 +50,9 @@ tracking:
   d_a_mm: 50            # Eq. 10-12 neighbourhood (paper, section 6.2)
   eval_scope: near      # V only at points near the particles (section 3.1); "all" for figures / Table 1
   eval_radius_m: 1.0    # "near" = within this of the predicted particle centroid (our choice)
-  color_downsample: 4   # colour histograms on a 1/4-size frame (speed; our choice)
-  hog_snap: 24          # HOG boxes snapped to 1/24 of their height and scored once per frame (speed; our choice)
-  hog_pyramid: false    # HOG by resizing each box to the window, not a per-frame pyramid (faster for few boxes)
+  color_samples: 800    # C from ~800 grid-sampled pixels per box, 0 = every pixel (speed; our choice; C within 0.05 of every pixel, tested)
+  hog_snap: 24          # H/C boxes snapped to 1/24 of their height and scored once per frame (speed; our choice)
+  hog_path: fast        # H: box area-averaged to the window, only the model's blocks (fast | resize | pyramid)
   lost_support_min: 0.05  # lost when the best particle weight exp(-D^2/2s^2) V stays below this ...
   lost_frames: 3          # ... for this many frames (our choice)
   reacquire_min_c: 0.5    # re-acquire at the best colour match if its Bhattacharyya >= this (our choice)

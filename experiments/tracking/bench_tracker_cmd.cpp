@@ -55,9 +55,13 @@ synth::SceneOptions scene(std::uint64_t seed, int scans, int variant) {
   return s;
 }
 
-// Mean per-frame times of the tracker on one core.
-tracking::CueTimes time_frames(const Log& log, track::RunOptions opt) {
+// Mean per-frame CPU times of the tracker on one core, and wall clock per
+// frame (which also counts copying each frame out of the log).
+tracking::CueTimes time_frames(const Log& log, track::RunOptions opt, double& wall_ms) {
+  const auto t0 = std::chrono::steady_clock::now();
   const track::RunMetrics m = track::run_log(log, opt);
+  wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
+            double(std::max<std::size_t>(1, m.frames));
   return m.mean_times;
 }
 
@@ -80,28 +84,34 @@ int run_bench(const BenchCmd& c) {
     const Log log = synth::make_log(scene(7, c.frames + 1, 0));
     std::vector<std::pair<std::string, track::RunOptions>> runs;
     track::RunOptions near = base;  // the paper's: V only near the particles
-    runs.push_back({"configured (near particles, colour at 1/4 size)", near});
+    runs.push_back({"configured (near particles, fast HOG, colour sampled)", near});
     track::RunOptions all = base;
     all.tracker.eval_scope = "all";
     runs.push_back({"baseline: every point", all});
+    track::RunOptions slow = base;
+    slow.tracker.hog_path = "resize";
+    runs.push_back({"baseline: HOG resize path (full descriptor)", slow});
     track::RunOptions full = base;
-    full.tracker.color_downsample = 1;
-    runs.push_back({"baseline: colour at full size", full});
+    full.tracker.color_samples = 0;
+    runs.push_back({"baseline: colour on every pixel", full});
     track::RunOptions nosnap = base;
     nosnap.tracker.hog_snap = 0;
     runs.push_back({"baseline: HOG box per point (no snapping)", nosnap});
     track::RunOptions pyr = base;
-    pyr.tracker.hog_pyramid = true;
+    pyr.tracker.hog_path = "pyramid";
     runs.push_back({"variant: HOG on a per-frame pyramid", pyr});
     std::cout << "(1) one frame, " << log.scans[0].size() << " beams, " << log.frames[0].width_px << "x"
               << log.frames[0].height_px << ", " << base.tracker.pf.particles << " particles, cues "
-              << base.tracker.cues.name() << (hog ? "" : " (no --model: H not timed)") << ", one core; target 1 ms\n"
-              << "| run | total ms | points | L | H | C | fusion | filter |\n|---|---|---|---|---|---|---|---|\n";
+              << base.tracker.cues.name() << (hog ? "" : " (no --model: H not timed)")
+              << ", one core; target 1 ms. CPU ms of the tracking thread per frame (wall ms beside, load-dependent)\n"
+              << "| run | total CPU ms | wall ms | points | L | H | C | fusion | filter |\n|---|---|---|---|---|---|---|---|---|\n";
     j["frame"] = json::array();
     for (const auto& [name, opt] : runs) {
-      const auto t = time_frames(log, opt);
+      double wall = 0;
+      const auto t = time_frames(log, opt, wall);
       j["frame"].push_back(times_json(name, t));
-      std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", name.c_str(), t.total_ms(), t.points_ms,
+      j["frame"].back()["wall_ms"] = wall;
+      std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", name.c_str(), t.total_ms(), wall, t.points_ms,
                   t.L_ms, t.H_ms, t.C_ms, t.fusion_ms, t.filter_ms);
     }
     std::cout << "(image decoding is not included: the frames are raw BGR here)\n\n";

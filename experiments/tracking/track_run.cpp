@@ -58,7 +58,7 @@ RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecor
   if (opt.tracker.cues.has(tracking::kH)) {
     if (!opt.model) throw InputError("", "tracking.cues", "the H (HOG) cue needs a classifier model (--model)");
     // Pyramid over the box heights of a person 0.8-10 m away (clipped to the frame).
-    scorer = std::make_shared<tracking::HogRegionScorer>(opt.model, opt.tracker.hog_pyramid, 40, 480);
+    scorer = std::make_shared<tracking::HogRegionScorer>(opt.model, tracking::parse_hog_path(opt.tracker.hog_path), 40, 480);
   }
   const bool images = log.camera.has_value() && !log.frames.empty();
   tracking::Tracker tr(opt.tracker, images ? log.camera : std::nullopt, scorer);

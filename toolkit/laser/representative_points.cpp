@@ -19,21 +19,28 @@ std::vector<RepresentativePoint> representative_points(const LaserScan& scan, co
       D[i] = scan.ranges_m[i];
       min_range = std::min(min_range, D[i]);
     }
-  // Largest window any neighbour can open (at the nearest range of the scan).
-  std::size_t kmax = 0;
+  // Beam j at offset l lies in the window of Eq. 1 when l * inc <
+  // atan(W / 2 D_j), i.e. D_j < W / (2 tan(l * inc)) (tan is monotone below
+  // pi/2): one threshold per offset instead of an atan per pair. kmax is the
+  // largest offset any beam can reach (at the nearest range of the scan).
+  std::vector<double> reach;  // reach[l] = largest D_j in the window at offset l
   if (std::isfinite(min_range) && inc > 0) {
-    const double k = std::atan(opt.leg_gap_m / (2.0 * std::max(min_range, 0.05))) / inc;
-    kmax = std::size_t(std::min(k, double(n)));
+    for (std::size_t l = 1; l <= n; ++l) {
+      const double a = double(l) * inc;
+      if (a >= M_PI / 2) break;
+      const double d = opt.leg_gap_m / (2.0 * std::tan(a));
+      if (!(min_range < d)) break;  // thresholds only shrink with l
+      reach.push_back(d);
+    }
   }
-  auto in_window = [&](std::size_t l, double Dj) {
-    return std::isfinite(Dj) && double(l) * inc < std::atan(opt.leg_gap_m / (2.0 * Dj));
-  };
+  const std::size_t kmax = reach.size();
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     double left = inf, right = inf;
     for (std::size_t l = 1; l <= kmax; ++l) {
-      if (i >= l && in_window(l, D[i - l])) left = std::min(left, D[i - l]);
-      if (i + l < n && in_window(l, D[i + l])) right = std::min(right, D[i + l]);
+      const double r = reach[l - 1];
+      if (i >= l && D[i - l] < r) left = std::min(left, D[i - l]);
+      if (i + l < n && D[i + l] < r) right = std::min(right, D[i + l]);
     }
     double U = D[i];
     bool filled = false;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
+#include <ctime>
 #include <map>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -13,15 +13,45 @@
 namespace tagalong::tracking {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+// Per-cue times are CPU time of the calling thread: on a machine shared with
+// other jobs wall-clock splits of a millisecond are mostly noise.
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+  }
+};
+double ms_since(double t0) { return Clock::now() - t0; }
+
+// `box` with its top-left corner and height on a grid of 1/snap of its
+// height, width from `aspect` (width / height); snap 0 leaves it.
+cv::Rect snap_box(const cv::Rect& box, int snap, double aspect) {
+  if (snap <= 0) return box;
+  const int g = std::max(1, box.height / snap);
+  cv::Rect b;
+  b.x = (box.x + g / 2) / g * g;
+  b.y = (box.y + g / 2) / g * g;
+  b.height = std::max(g, (box.height + g / 2) / g * g);
+  b.width = std::max(1, int(std::lround(b.height * aspect)));
+  return b;
 }
+
+// Scores each distinct box once: points -> index into the unique boxes.
+struct BoxSet {
+  std::map<std::array<int, 4>, std::size_t> index;
+  std::vector<cv::Rect> boxes;
+  std::size_t add(const cv::Rect& b) {
+    const auto [it, fresh] = index.emplace(std::array<int, 4>{b.x, b.y, b.width, b.height}, boxes.size());
+    if (fresh) boxes.push_back(b);
+    return it->second;
+  }
+};
 }  // namespace
 
 struct Tracker::Images {
-  cv::Mat gray;       // full size, for H
-  cv::Mat hsv_small;  // 1/color_downsample, for C
+  const cv::Mat* bgr = nullptr;  // full size, for H and C
   bool ok = false;
 };
 
@@ -37,13 +67,8 @@ std::optional<cv::Rect> Tracker::region(const Eigen::Vector2d& p) const {
   return person_region(*cam_, p, opt_.region);
 }
 
-double Tracker::color_at(const Images& im, const Eigen::Vector2d& p) const {
-  if (!im.ok || target_hist_.empty()) return NAN;
-  const auto r = region(p);
-  if (!r) return NAN;
-  const int ds = opt_.color_downsample;
-  const cv::Rect small(r->x / ds, r->y / ds, std::max(1, r->width / ds), std::max(1, r->height / ds));
-  const vision::HsHistogram h = vision::hs_histogram(im.hsv_small, small);
+double Tracker::color_of(const Images& im, const cv::Rect& box) const {
+  const vision::HsHistogram h = vision::hs_histogram_sampled(*im.bgr, box, opt_.color_samples);
   return h.empty() ? NAN : vision::bhattacharyya(target_hist_, h);
 }
 
@@ -52,15 +77,8 @@ void Tracker::start(const LaserScan& scan, const cv::Mat* bgr, const Eigen::Vect
     matcher_ = std::make_unique<laser::LegTemplateMatcher>(opt_.laser, scan.angle_increment_rad,
                                                            std::max(1.0, double(scan.range_max_m)));
   target_hist_ = {};
-  if (bgr && !bgr->empty() && cam_) {
-    const int ds = opt_.color_downsample;
-    cv::Mat small;
-    cv::resize(*bgr, small, cv::Size(std::max(1, bgr->cols / ds), std::max(1, bgr->rows / ds)), 0, 0, cv::INTER_NEAREST);
-    const cv::Mat hsv = vision::to_hsv(small);
-    if (const auto r = region(target))
-      target_hist_ = vision::hs_histogram(hsv, cv::Rect(r->x / ds, r->y / ds, std::max(1, r->width / ds),
-                                                        std::max(1, r->height / ds)));
-  }
+  if (bgr && !bgr->empty() && cam_)
+    if (const auto r = region(target)) target_hist_ = vision::hs_histogram_sampled(*bgr, *r, 0);  // every pixel
   pf_.init(target, rng_);
   lost_ = false;
   misses_ = 0;
@@ -77,32 +95,39 @@ void Tracker::evaluate(const LaserScan& scan, const Images& im, std::vector<Poin
     }
     t.L_ms += ms_since(t0);
   }
-  if (opt_.cues.has(kH) && im.ok) {
+  // H and C per distinct snapped box (neighbouring points of one person give
+  // nearly the same box).
+  const bool want_h = opt_.cues.has(kH) && im.ok, want_c = opt_.cues.has(kC) && im.ok && has_color_model();
+  if (!want_h && !want_c) return;
+  std::vector<std::optional<cv::Rect>> regions(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) regions[i] = region(pts[i].xy_m);
+  if (want_h) {
     const auto t0 = Clock::now();
     const double aspect = hog_->window_aspect();
-    std::map<std::array<int, 4>, double> cache;
-    for (auto& p : pts)
-      if (const auto r = region(p.xy_m)) {
+    BoxSet set;
+    std::vector<std::size_t> which(pts.size(), SIZE_MAX);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (const auto& r = regions[i]) {
         // The person box at the classifier window's aspect, same centre and height.
-        int w = std::max(1, int(std::lround(r->height * aspect)));
-        cv::Rect box(r->x + r->width / 2 - w / 2, r->y, w, r->height);
-        if (opt_.hog_snap > 0) {
-          const int g = std::max(1, r->height / opt_.hog_snap);
-          box.x = (box.x + g / 2) / g * g;
-          box.y = (box.y + g / 2) / g * g;
-          box.height = std::max(g, (box.height + g / 2) / g * g);
-          box.width = std::max(1, int(std::lround(box.height * aspect)));
-        }
-        const std::array<int, 4> key{box.x, box.y, box.width, box.height};
-        auto it = cache.find(key);
-        if (it == cache.end()) it = cache.emplace(key, hog_->score(box)).first;
-        p.H = it->second;
+        const int w = std::max(1, int(std::lround(r->height * aspect)));
+        which[i] = set.add(snap_box(cv::Rect(r->x + r->width / 2 - w / 2, r->y, w, r->height), opt_.hog_snap, aspect));
       }
+    const std::vector<double> h = hog_->score(*im.bgr, set.boxes);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (which[i] != SIZE_MAX) pts[i].H = h[which[i]];
     t.H_ms += ms_since(t0);
   }
-  if (opt_.cues.has(kC)) {
+  if (want_c) {
     const auto t0 = Clock::now();
-    for (auto& p : pts) p.C = color_at(im, p.xy_m);
+    std::map<std::array<int, 4>, double> cache;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (const auto& r = regions[i]) {
+        const cv::Rect b = snap_box(*r, opt_.hog_snap, double(r->width) / double(r->height));
+        const std::array<int, 4> key{b.x, b.y, b.width, b.height};
+        auto it = cache.find(key);
+        if (it == cache.end()) it = cache.emplace(key, color_of(im, b)).first;
+        pts[i].C = it->second;
+      }
     t.C_ms += ms_since(t0);
   }
 }
@@ -141,20 +166,10 @@ FrameResult Tracker::step(const LaserScan& scan, const cv::Mat* bgr, const Pose2
   out.times.points_ms = ms_since(t0);
 
   Images im;
-  if (bgr && !bgr->empty() && cam_ && (opt_.cues.has(kH) || opt_.cues.has(kC) || lost_)) {
-    t0 = Clock::now();
-    if (opt_.cues.has(kH)) {
-      cv::cvtColor(*bgr, im.gray, cv::COLOR_BGR2GRAY);
-      hog_->set_frame(im.gray);
-    }
-    out.times.H_ms += ms_since(t0);
-    t0 = Clock::now();
-    const int ds = opt_.color_downsample;
-    cv::Mat small;
-    cv::resize(*bgr, small, cv::Size(std::max(1, bgr->cols / ds), std::max(1, bgr->rows / ds)), 0, 0, cv::INTER_NEAREST);
-    im.hsv_small = vision::to_hsv(small);
+  if (bgr && !bgr->empty() && cam_) {
+    if (bgr->type() != CV_8UC3) throw InputError("", "image", "the tracker expects 8-bit BGR frames");
+    im.bgr = bgr;
     im.ok = true;
-    out.times.C_ms += ms_since(t0);
   }
   evaluate(scan, im, out.points, out.times);
 

@@ -27,6 +27,7 @@ struct PointRecord {
   double VL = 0, VH = 0, VC = 0, V = 0;
 };
 
+// Milliseconds of CPU time of the tracking thread, per part of a frame.
 struct CueTimes {
   double points_ms = 0, L_ms = 0, H_ms = 0, C_ms = 0, fusion_ms = 0, filter_ms = 0;
   double total_ms() const { return points_ms + L_ms + H_ms + C_ms + fusion_ms + filter_ms; }
@@ -68,7 +69,7 @@ class Tracker {
  private:
   struct Images;  // per-frame image views
   void evaluate(const LaserScan& scan, const Images& im, std::vector<PointRecord>& pts, CueTimes& t) const;
-  double color_at(const Images& im, const Eigen::Vector2d& p) const;
+  double color_of(const Images& im, const cv::Rect& box) const;
   std::optional<cv::Rect> region(const Eigen::Vector2d& p) const;
 
   TrackerOptions opt_;

@@ -2,27 +2,30 @@
 
 #include <cmath>
 
+#include "tracking/region_scorer.hpp"
+
 namespace tagalong::tracking {
 
 TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   TrackerOptions o;
   o.laser = laser::LaserOptions::from_yaml(root.child("laser"));
   const ConfigReader c = root.child("tracking");
-  c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_downsample", "lost_support_min",
-                "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_pyramid"});
+  c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_samples", "lost_support_min",
+                "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
   c.get("d_a_mm", o.d_a_mm);
   c.get("eval_scope", o.eval_scope);
   c.get("eval_radius_m", o.eval_radius_m);
-  c.get("color_downsample", o.color_downsample);
+  c.get("color_samples", o.color_samples);
   c.get("lost_support_min", o.lost_support_min);
   c.get("lost_frames", o.lost_frames);
   c.get("reacquire_min_c", o.reacquire_min_c);
   c.get("seed", o.seed);
   c.get("hog_snap", o.hog_snap);
-  c.get("hog_pyramid", o.hog_pyramid);
+  c.get("hog_path", o.hog_path);
+  parse_hog_path(o.hog_path, c.file(), c.key_path("hog_path"));
   if (o.hog_snap < 0) c.fail("hog_snap", "must be >= 0");
   const ConfigReader p = c.child("person");
   p.allow_only({"height_m", "width_m", "min_height_px", "min_visible"});
@@ -49,7 +52,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   pos(p, "width_m", o.region.width_m);
   pos(f, "sigma_mm", o.pf.sigma_mm);
   if (o.eval_scope != "near" && o.eval_scope != "all") c.fail("eval_scope", "must be 'near' or 'all'");
-  if (o.color_downsample < 1 || o.color_downsample > 16) c.fail("color_downsample", "must be 1..16");
+  if (o.color_samples < 0) c.fail("color_samples", "must be >= 0 (0 = every pixel)");
   if (o.lost_frames < 1) c.fail("lost_frames", "must be >= 1");
   if (o.pf.particles < 1 || o.pf.particles > 1000000) f.fail("particles", "must be 1..1000000");
   if (!(o.pf.init_spread_m >= 0) || !(o.pf.process_noise_m >= 0) || !(o.pf.max_speed_mps > 0))

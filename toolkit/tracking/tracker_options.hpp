@@ -23,14 +23,17 @@ struct TrackerOptions {
   // particles), "all" = every point (for the Table 1 measure and the figures).
   std::string eval_scope = "near";
   double eval_radius_m = 1.0;
-  int color_downsample = 4;         // colour histograms on a 1/4-size frame (speed; our choice)
+  // Colour histograms (C) from at most about this many pixels per box, on a
+  // regular grid (0 = every pixel); the target's model uses every pixel.
+  // Speed; our choice; tests bound the change of C against every pixel.
+  int color_samples = 800;
   // Neighbouring points of one person give nearly the same box: boxes are
-  // snapped to a grid of 1/hog_snap of their height and scored once per frame
-  // (0 = no snapping). Our choice, for speed.
+  // snapped to a grid of 1/hog_snap of their height and scored once per frame,
+  // for H and for C (0 = no snapping). Our choice, for speed.
   int hog_snap = 24;
-  // Score the HOG cue on a per-frame pyramid (true) or by resizing each box
-  // to the window (false); see tracking/region_scorer.hpp.
-  bool hog_pyramid = false;
+  // How the HOG cue reads a box: "fast", "resize" (the reference) or
+  // "pyramid"; see tracking/region_scorer.hpp.
+  std::string hog_path = "fast";
   // Lost target: support (largest unnormalised particle weight, Eq. 4) below
   // lost_support_min for lost_frames frames in a row.
   double lost_support_min = 0.05;

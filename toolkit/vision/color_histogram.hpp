@@ -20,6 +20,13 @@ cv::Mat to_hsv(const cv::Mat& bgr);
 // Histogram of `roi` of an HSV image (cv::calcHist); an ROI outside the image
 // or empty gives an empty histogram.
 HsHistogram hs_histogram(const cv::Mat& hsv, const cv::Rect& roi);
+// Histogram of `roi` of a BGR image (CV_8UC3) from at most about
+// `max_samples` pixels: a regular grid of step ceil(sqrt(area / max_samples))
+// in x and y, starting half a step in, so only the sampled pixels are
+// converted to HSV. max_samples <= 0: every pixel. Cheap for large person
+// boxes; tests bound the change of the Bhattacharyya coefficient against the
+// full-pixel histogram.
+HsHistogram hs_histogram_sampled(const cv::Mat& bgr, const cv::Rect& roi, int max_samples);
 // Eq. 9: sum over bins of sqrt(p * q); 1 for identical, 0 for disjoint
 // histograms, 0 when either is empty.
 double bhattacharyya(const HsHistogram& a, const HsHistogram& b);

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
+#include "vision/hog_detail.hpp"
 
 namespace tagalong {
 namespace {
@@ -32,15 +33,9 @@ cv::Mat to_grey(const cv::Mat& image) {
   return grey;
 }
 
-// Per-pixel contributions of a block to its cells: the Gaussian weight times
-// the bilinear weight to each cell centre inside the block (cells outside the
-// block simply receive nothing, as in cv::HOGDescriptor).
-struct PixelVote {
-  int dy, dx;        // pixel offset inside the block
-  int n = 0;         // cells receiving a share
-  int hist_ofs[4];   // cell offset into the block histogram
-  float weight[4];
-};
+}  // namespace
+
+namespace hog_detail {
 
 std::vector<PixelVote> block_votes(const HogParams& p) {
   const int ncx = p.block.width / p.cell.width, ncy = p.block.height / p.cell.height;
@@ -85,6 +80,76 @@ void l2hys(float* h, int n, float clip) {
   for (int i = 0; i < n; ++i) h[i] *= scale;
 }
 
+void orientation_votes(const cv::Mat& grey, const HogParams& p, OrientationVotes& o) {
+  // Gradients as cv::HOGDescriptor: centred differences with reflect-101
+  // borders, optional sqrt gamma, magnitude split linearly between the two
+  // nearest orientation bins.
+  grey.convertTo(o.f, CV_32F);
+  if (p.gamma_correction) cv::sqrt(o.f, o.f);
+  cv::copyMakeBorder(o.f, o.padded, 1, 1, 1, 1, cv::BORDER_REFLECT_101);
+  const int W = grey.cols, H = grey.rows;
+  o.width = W;
+  o.height = H;
+  o.dx.create(H, W, CV_32F);
+  o.dy.create(H, W, CV_32F);
+  for (int y = 0; y < H; ++y) {
+    const float* up = o.padded.ptr<float>(y);
+    const float* mid = o.padded.ptr<float>(y + 1);
+    const float* dn = o.padded.ptr<float>(y + 2);
+    float* gx = o.dx.ptr<float>(y);
+    float* gy = o.dy.ptr<float>(y);
+    for (int x = 0; x < W; ++x) {
+      gx[x] = mid[x + 2] - mid[x];
+      gy[x] = dn[x + 1] - up[x + 1];
+    }
+  }
+  cv::cartToPolar(o.dx, o.dy, o.mag, o.ang, false);  // OpenCV's own atan, so bins agree with cv::HOGDescriptor
+  const int nb = p.bins;
+  const float angle_scale = float(p.signed_gradient ? nb / (2 * CV_PI) : nb / CV_PI);
+  const std::size_t n = std::size_t(W) * H;
+  o.m0.resize(n);
+  o.m1.resize(n);
+  o.b0.resize(n);
+  o.b1.resize(n);
+  for (int y = 0; y < H; ++y) {
+    const float* mp = o.mag.ptr<float>(y);
+    const float* ap = o.ang.ptr<float>(y);
+    for (int x = 0; x < W; ++x) {
+      const float a = ap[x] * angle_scale - 0.5f;
+      int h = int(std::floor(a));
+      const float t = a - h;
+      const std::size_t i = std::size_t(y) * W + x;
+      o.m0[i] = mp[x] * (1.f - t);
+      o.m1[i] = mp[x] * t;
+      h = ((h % nb) + nb) % nb;
+      o.b0[i] = std::uint8_t(h);
+      o.b1[i] = std::uint8_t(h + 1 < nb ? h + 1 : 0);
+    }
+  }
+}
+
+void block_histogram(const OrientationVotes& o, const std::vector<PixelVote>& votes, int x0, int y0,
+                     const HogParams& p, float* h) {
+  const int bhs = p.block_hist_size();
+  std::fill(h, h + bhs, 0.f);
+  const int W = o.width;
+  for (const PixelVote& v : votes) {
+    const std::size_t i = std::size_t(y0 + v.dy) * W + (x0 + v.dx);
+    const float a0 = o.m0[i], a1 = o.m1[i];
+    const int h0 = o.b0[i], h1 = o.b1[i];
+    for (int k = 0; k < v.n; ++k) {
+      float* c = h + v.hist_ofs[k];
+      c[h0] += a0 * v.weight[k];
+      c[h1] += a1 * v.weight[k];
+    }
+  }
+  l2hys(h, bhs, float(p.l2hys_clip));
+}
+
+}  // namespace hog_detail
+
+namespace {
+using namespace hog_detail;
 }  // namespace
 
 HogParams HogParams::from_yaml(const ConfigReader& c) {
@@ -154,68 +219,14 @@ HogLevel::HogLevel(const cv::Mat& image, const HogParams& params, double scale) 
            size_.height >= p_.block.height ? (size_.height - p_.block.height) / step_.height + 1 : 0};
   if (grid_.area() == 0) return;
 
-  // Gradients as cv::HOGDescriptor: centred differences with reflect-101
-  // borders, optional sqrt gamma, magnitude split linearly between the two
-  // nearest orientation bins.
-  cv::Mat f;
-  grey.convertTo(f, CV_32F);
-  if (p_.gamma_correction) cv::sqrt(f, f);
-  cv::Mat padded;
-  cv::copyMakeBorder(f, padded, 1, 1, 1, 1, cv::BORDER_REFLECT_101);
-  const int W = size_.width, H = size_.height;
-  cv::Mat dx(H, W, CV_32F), dy(H, W, CV_32F);
-  for (int y = 0; y < H; ++y) {
-    const float* up = padded.ptr<float>(y);
-    const float* mid = padded.ptr<float>(y + 1);
-    const float* dn = padded.ptr<float>(y + 2);
-    float* gx = dx.ptr<float>(y);
-    float* gy = dy.ptr<float>(y);
-    for (int x = 0; x < W; ++x) {
-      gx[x] = mid[x + 2] - mid[x];
-      gy[x] = dn[x + 1] - up[x + 1];
-    }
-  }
-  cv::Mat mag, ang;
-  cv::cartToPolar(dx, dy, mag, ang, false);  // OpenCV's own atan, so bins agree with cv::HOGDescriptor
-  const int nb = p_.bins;
-  const float angle_scale = float(p_.signed_gradient ? nb / (2 * CV_PI) : nb / CV_PI);
-  std::vector<float> m0(std::size_t(W) * H), m1(m0.size());
-  std::vector<std::uint8_t> b0(m0.size()), b1(m0.size());
-  for (int y = 0; y < H; ++y) {
-    const float* mp = mag.ptr<float>(y);
-    const float* ap = ang.ptr<float>(y);
-    for (int x = 0; x < W; ++x) {
-      const float a = ap[x] * angle_scale - 0.5f;
-      int h = int(std::floor(a));
-      const float t = a - h;
-      const std::size_t i = std::size_t(y) * W + x;
-      m0[i] = mp[x] * (1.f - t);
-      m1[i] = mp[x] * t;
-      h = ((h % nb) + nb) % nb;
-      b0[i] = std::uint8_t(h);
-      b1[i] = std::uint8_t(h + 1 < nb ? h + 1 : 0);
-    }
-  }
-
+  OrientationVotes o;
+  orientation_votes(grey, p_, o);
   const std::vector<PixelVote> votes = block_votes(p_);
-  const float clip = float(p_.l2hys_clip);
   blocks_.assign(std::size_t(grid_.area()) * bhs_, 0.f);
   for (int gy = 0; gy < grid_.height; ++gy)
-    for (int gx = 0; gx < grid_.width; ++gx) {
-      float* h = blocks_.data() + (std::size_t(gy) * grid_.width + gx) * bhs_;
-      const int x0 = gx * step_.width, y0 = gy * step_.height;
-      for (const PixelVote& v : votes) {
-        const std::size_t i = std::size_t(y0 + v.dy) * W + (x0 + v.dx);
-        const float a0 = m0[i], a1 = m1[i];
-        const int h0 = b0[i], h1 = b1[i];
-        for (int k = 0; k < v.n; ++k) {
-          float* c = h + v.hist_ofs[k];
-          c[h0] += a0 * v.weight[k];
-          c[h1] += a1 * v.weight[k];
-        }
-      }
-      l2hys(h, bhs_, clip);
-    }
+    for (int gx = 0; gx < grid_.width; ++gx)
+      block_histogram(o, votes, gx * step_.width, gy * step_.height, p_,
+                      blocks_.data() + (std::size_t(gy) * grid_.width + gx) * bhs_);
 }
 
 cv::Size HogLevel::window_positions() const {
