@@ -8,3 +8,4 @@ ablation:
   subsets: [L, H, C, L+H, L+C, H+C, L+H+C]
   seed: 1
   match_radius_m: 0.3   # Table 1 / "within" / swap radius
+  swap_min_frames: 5    # a swap = estimate on another person (and off the target) for 5 frames in a row (0.5 s; our choice)

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <omp.h>
 #include <opencv2/core.hpp>
 #include <sstream>
@@ -52,18 +53,22 @@ void write_atomically(const std::string& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-json run_pair(const Options& o, const track::RunOptions& base, const std::string& log_file, std::size_t subset_index) {
+// One (log, subset) pair on an already loaded log (`load_error` set when the
+// log could not be read: the pair is recorded as failed with it).
+json run_pair(const Options& o, const track::RunOptions& base, const std::string& log_file, const Log* log,
+              const std::string& load_error, std::size_t subset_index) {
   const tracking::CueSet& cues = o.subsets[subset_index];
   json r = {{"log", log_file}, {"cues", cues.name()}, {"family", "unknown"}};
   try {
+    if (!log) throw InputError(log_file, "log", load_error);
     track::RunOptions opt = base;
     opt.tracker.cues = cues;
     opt.match_radius_m = o.match_radius_m;
+    opt.swap_min_frames = o.swap_min_frames;
     // One stream per (log, subset), whatever the thread count.
     opt.tracker.seed = derive_seed(o.seed, fnv1a(log_file), subset_index);
-    const Log log = io::read_log_hdf5((fs::path(o.logs_dir) / log_file).string());
-    if (auto it = log.info.attributes.find("family"); it != log.info.attributes.end()) r["family"] = it->second;
-    const track::RunMetrics m = track::run_log(log, opt);
+    if (auto it = log->info.attributes.find("family"); it != log->info.attributes.end()) r["family"] = it->second;
+    const track::RunMetrics m = track::run_log(*log, opt);
     r["ok"] = true;
     r["frames"] = m.frames;
     r["table1"] = num(m.table1);
@@ -99,10 +104,12 @@ Options options_from_config(const std::string& path, Options o) {
   if (path.empty()) return o;
   const ConfigReader root = ConfigReader::load(path);
   const ConfigReader a = root.child("ablation");
-  a.allow_only({"subsets", "seed", "match_radius_m"});
+  a.allow_only({"subsets", "seed", "match_radius_m", "swap_min_frames"});
   a.get("seed", o.seed);
   a.get("match_radius_m", o.match_radius_m);
   if (!(o.match_radius_m > 0)) a.fail("match_radius_m", "must be positive");
+  a.get("swap_min_frames", o.swap_min_frames);
+  if (o.swap_min_frames < 1) a.fail("swap_min_frames", "must be >= 1");
   if (a.has("subsets")) {
     std::vector<std::string> names;
     a.get("subsets", names);
@@ -123,43 +130,67 @@ BatchStats run_batch(const Options& o) {
   }
   if (!o.model.empty()) base.model = std::make_shared<const BoostedModel>(load_model(o.model));
   fs::create_directories(fs::path(o.out_dir) / "results");
-  struct Pair {
-    std::size_t log, subset;
+  // Work items are logs, each with its unfinished subsets: a log is read
+  // once (not once per subset), and reading holds HDF5's global lock (the
+  // library serialises all calls), so per-pair reads would serialise the
+  // workers. Longest logs first (by file size) so that the last items are
+  // short and both threads finish together.
+  struct Item {
+    std::size_t log;
+    std::uintmax_t bytes;
+    std::vector<std::size_t> subsets;
   };
-  std::vector<Pair> todo;
+  std::vector<Item> todo;
   BatchStats st;
-  for (std::size_t l = 0; l < logs.size(); ++l)
+  std::size_t pairs_todo = 0;
+  for (std::size_t l = 0; l < logs.size(); ++l) {
+    Item it{l, 0, {}};
     for (std::size_t s = 0; s < o.subsets.size(); ++s) {
       ++st.pairs;
-      const std::string p = result_path(o.out_dir, logs[l], o.subsets[s]);
-      if (fs::exists(p)) {
+      if (fs::exists(result_path(o.out_dir, logs[l], o.subsets[s]))) {
         ++st.skipped;
         continue;
       }
-      todo.push_back({l, s});
+      it.subsets.push_back(s);
     }
-  // Each worker runs one pair on one core; OpenCV's own threads would only
+    if (it.subsets.empty()) continue;
+    std::error_code ec;
+    it.bytes = fs::file_size(fs::path(o.logs_dir) / logs[l], ec);
+    pairs_todo += it.subsets.size();
+    todo.push_back(std::move(it));
+  }
+  std::stable_sort(todo.begin(), todo.end(), [](const Item& a, const Item& b) { return a.bytes > b.bytes; });
+  // Each worker runs one log on one core; OpenCV's own threads would only
   // compete with the other workers.
   const int cv_threads = cv::getNumThreads();
   cv::setNumThreads(1);
-  Progress progress("ablate", todo.size());
+  Progress progress("ablate", pairs_todo);
   std::size_t done = 0, failed = 0;
   std::mutex mu;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, o.threads))
   for (long k = 0; k < long(todo.size()); ++k) {
-    const Pair pr = todo[std::size_t(k)];
-    const json r = run_pair(o, base, logs[pr.log], pr.subset);
+    const Item& item = todo[std::size_t(k)];
+    std::optional<Log> log;
+    std::string load_error;
     try {
-      write_atomically(result_path(o.out_dir, logs[pr.log], o.subsets[pr.subset]), r.dump(1) + "\n");
+      log = io::read_log_hdf5((fs::path(o.logs_dir) / logs[item.log]).string());
     } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mu);
-      std::cerr << "ablate: " << e.what() << "\n";
+      load_error = e.what();
     }
-    progress.tick();
-    std::lock_guard<std::mutex> lock(mu);
-    ++done;
-    if (!r.value("ok", false)) ++failed;
-    if (o.stop_after > 0 && done >= o.stop_after) std::_Exit(137);  // as if killed
+    for (std::size_t s : item.subsets) {
+      const json r = run_pair(o, base, logs[item.log], log ? &*log : nullptr, load_error, s);
+      try {
+        write_atomically(result_path(o.out_dir, logs[item.log], o.subsets[s]), r.dump(1) + "\n");
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(mu);
+        std::cerr << "ablate: " << e.what() << "\n";
+      }
+      progress.tick();
+      std::lock_guard<std::mutex> lock(mu);
+      ++done;
+      if (!r.value("ok", false)) ++failed;
+      if (o.stop_after > 0 && done >= o.stop_after) std::_Exit(137);  // as if killed
+    }
   }
   progress.finish();
   cv::setNumThreads(cv_threads);

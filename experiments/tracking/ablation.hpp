@@ -22,6 +22,7 @@ struct Options {
   std::vector<tracking::CueSet> subsets = tracking::CueSet::all_subsets();
   std::uint64_t seed = 1;
   double match_radius_m = 0.3;
+  int swap_min_frames = 5;  // see track::RunOptions::swap_min_frames
   // Testing aid: end the process abruptly (no cleanup) once this many pairs
   // are done in this run, as a kill would; 0 = off.
   std::size_t stop_after = 0;
@@ -31,7 +32,7 @@ struct Options {
 // batch uses the paper's defaults with eval_scope: all, as that file does).
 std::string default_config();
 
-// Reads section `ablation` (subsets, seed, match_radius_m) of the config.
+// Reads section `ablation` (subsets, seed, match_radius_m, swap_min_frames) of the config.
 Options options_from_config(const std::string& config_path, Options base);
 
 struct BatchStats {

@@ -29,6 +29,14 @@ cv::Mat decode_frame(const CameraFrame& f, std::size_t index) {
   return out;
 }
 
+bool target_in_field_of_view(const LaserScan& scan, const PersonState& target) {
+  if (scan.size() == 0) return false;
+  const Eigen::Vector2d p = scan.mount.inverse() * Eigen::Vector2d(target.x_m, target.y_m);
+  const double a = std::atan2(p.y(), p.x());
+  const double a0 = scan.angle_rad(0), a1 = scan.angle_rad(scan.size() - 1);
+  return a >= std::min(a0, a1) && a <= std::max(a0, a1) && p.norm() <= double(scan.range_max_m);
+}
+
 Eigen::Vector2d initial_target(const Log& log, const RunOptions& opt) {
   if (!log.truth.empty() && log.truth[0].target) return {log.truth[0].target->x_m, log.truth[0].target->y_m};
   if (opt.init_base_m) return *opt.init_base_m;
@@ -84,7 +92,7 @@ RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecor
   tr.start(log.scans[0], image_for(log.scans[0].stamp_s), initial_target(log, opt));
   RunMetrics m;
   std::vector<double> errors;
-  bool swapped_before = false;
+  int swap_run = 0;  // consecutive swapped frames (with truth in view)
   tracking::CueTimes sum;
   for (std::size_t i = 1; i < log.scans.size(); ++i) {
     const LaserScan& s = log.scans[i];
@@ -102,7 +110,7 @@ RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecor
     r.reacquired = fr.reacquired;
     r.support = fr.support;
     r.points = fr.points.size();
-    if (truth && log.truth[i].target) {
+    if (truth && log.truth[i].target && target_in_field_of_view(s, *log.truth[i].target)) {
       const auto& tf = log.truth[i];
       r.has_truth = true;
       r.truth_m = {tf.target->x_m, tf.target->y_m};
@@ -112,15 +120,15 @@ RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecor
         r.best_on_target = (fr.points[std::size_t(fr.best_point)].xy_m - r.truth_m).norm() <= opt.match_radius_m;
       for (const auto& o : tf.others) {
         const double d = (fr.estimate_m - Eigen::Vector2d(o.x_m, o.y_m)).norm();
-        if (d <= opt.match_radius_m && d < r.error_m) r.swapped = true;
+        if (d <= opt.match_radius_m && r.error_m > opt.match_radius_m) r.swapped = true;
       }
       errors.push_back(r.error_m);
       if (r.other_in_view) {
         ++m.table1_frames;
         m.table1_hits += r.best_on_target ? 1 : 0;
       }
-      if (r.swapped && !swapped_before) ++m.swaps;
-      swapped_before = r.swapped;
+      swap_run = r.swapped ? swap_run + 1 : 0;
+      if (swap_run == std::max(1, opt.swap_min_frames)) ++m.swaps;
     }
     sum.points_ms += fr.times.points_ms;
     sum.L_ms += fr.times.L_ms;

@@ -17,6 +17,11 @@ struct RunOptions {
   std::shared_ptr<const BoostedModel> model;  // needed when the cues include H
   std::optional<Eigen::Vector2d> init_base_m; // target at the first scan, when the log has no truth
   double match_radius_m = 0.3;                // Table 1 and "within" radius
+  // A target swap (the estimate locks onto another person): the estimate is
+  // within match_radius of another person and farther than that from the
+  // target for this many frames in a row (at 10 Hz, 0.5 s: a crossing
+  // pedestrian brushing past the estimate is not a lock; our choice).
+  int swap_min_frames = 5;
 };
 
 struct FrameRecord {
@@ -25,12 +30,12 @@ struct FrameRecord {
   Eigen::Vector2d estimate_m{0, 0};
   bool lost = false, lost_now = false, reacquired = false;
   double support = 0;
-  bool has_truth = false;
+  bool has_truth = false;       // truth known and the target in the scanner's field of view
   Eigen::Vector2d truth_m{0, 0};
   double error_m = NAN;
   bool other_in_view = false;
   bool best_on_target = false;  // highest-V point within match_radius of the truth
-  bool swapped = false;         // estimate nearer another person (within match_radius) than the target
+  bool swapped = false;         // estimate within match_radius of another person, not of the target
   std::size_t points = 0;
 };
 
@@ -49,6 +54,12 @@ Eigen::Vector2d initial_target(const Log& log, const RunOptions& opt);
 // The image of a frame as BGR (decoding JPEG/PNG, converting rgb8/mono8);
 // InputError naming the frame when it cannot be decoded.
 cv::Mat decode_frame(const CameraFrame& f, std::size_t index);
+
+// Whether the target lies inside the scanner's angular range and maximum
+// range (occluded or not). Frames where it does not (e.g. behind the robot
+// while it drives home) have no defined tracking answer and are left out of
+// every measure.
+bool target_in_field_of_view(const LaserScan& scan, const PersonState& target);
 
 using FrameCallback = std::function<void(std::size_t scan, const tracking::FrameResult&, const FrameRecord&,
                                          const tracking::Tracker&)>;
