@@ -111,8 +111,8 @@ void read_world(const ConfigReader& w, Scenario& s) {
 }
 
 PersonSpec read_person(const ConfigReader& p, std::size_t index) {
-  p.allow_only({"role", "height_m", "body_radius_m", "clothes", "appearance", "path", "start_s", "leave_at_end",
-                "trajectory"});
+  p.allow_only({"role", "height_m", "body_radius_m", "clothes", "appearance", "inria_crop", "path", "start_s",
+                "leave_at_end", "trajectory"});
   PersonSpec ps;
   ps.field = p.key_path("");
   ps.field.pop_back();  // "people[i]." -> "people[i]"
@@ -130,8 +130,12 @@ PersonSpec read_person(const ConfigReader& p, std::size_t index) {
   ps.clothes.skin = read_rgb(cl, "skin", ps.clothes.skin);
   ps.clothes.hair = read_rgb(cl, "hair", ps.clothes.hair);
   p.get("appearance", ps.appearance);
-  if (ps.appearance != "procedural" && ps.appearance != "inria")
-    p.fail("appearance", "must be procedural or inria");
+  if (ps.appearance != "procedural" && ps.appearance != "inria" && ps.appearance != "like_target")
+    p.fail("appearance", "must be procedural, inria or like_target");
+  if (ps.appearance == "like_target" && index == 0) p.fail("appearance", "the target cannot look like itself");
+  p.get("inria_crop", ps.inria_crop);
+  if (!ps.inria_crop.empty() && ps.appearance != "inria") p.fail("inria_crop", "needs appearance: inria");
+  if (ps.inria_crop.find('/') != std::string::npos) p.fail("inria_crop", "a file name in inria/pos, not a path");
   p.get("start_s", ps.start_s);
   non_negative(p, "start_s", ps.start_s);
   p.get("leave_at_end", ps.leave_at_end);
@@ -249,8 +253,8 @@ Scenario parse_scenario(const ConfigReader& cfg) {
   positive(l, "height_m", s.laser.height_m);
 
   const ConfigReader c = cfg.child("camera");
-  c.allow_only({"enabled", "width_px", "height_px", "hfov_deg", "x_m", "y_m", "z_m", "yaw_deg", "rate_hz",
-                "jpeg_quality", "lighting_variation"});
+  c.allow_only({"enabled", "width_px", "height_px", "hfov_deg", "x_m", "y_m", "z_m", "yaw_deg", "pitch_deg",
+                "roll_deg", "rate_hz", "jpeg_quality", "lighting_variation"});
   CameraSpec& cs = s.camera;
   c.get("enabled", cs.enabled);
   c.get("width_px", cs.width_px);
@@ -260,6 +264,12 @@ Scenario parse_scenario(const ConfigReader& cfg) {
   c.get("y_m", cs.y_m);
   c.get("z_m", cs.z_m);
   cs.yaw_rad = get_deg(c, "yaw_deg", 0.0);
+  cs.pitch_rad = get_deg(c, "pitch_deg", 0.0);
+  cs.roll_rad = get_deg(c, "roll_deg", 0.0);
+  // Beyond these the level camera the picture is rendered through would need
+  // to see behind itself.
+  if (std::abs(cs.pitch_rad) > 45 * kDeg) c.fail("pitch_deg", "must be within +-45 deg");
+  if (std::abs(cs.roll_rad) > 30 * kDeg) c.fail("roll_deg", "must be within +-30 deg");
   c.get("rate_hz", cs.rate_hz);
   c.get("jpeg_quality", cs.jpeg_quality);
   c.get("lighting_variation", cs.lighting_variation);
