@@ -28,6 +28,20 @@
 
 namespace tagalong {
 
+namespace {
+// BIT* without its progress properties. ompl::tools::Benchmark samples them
+// from a second thread while solve() runs, and BIT*'s read its implicit graph
+// while solve() is still building it: OMPL 1.5 segfaults in
+// BITstar::ImplicitGraph::numSamples() (seen on MovingAI dao/arena at 1 s).
+// The cost is BIT*'s progress curves in Planner Arena; its results stay.
+class BitStarWithoutProgress : public ompl::geometric::BITstar {
+ public:
+  explicit BitStarWithoutProgress(const ompl::base::SpaceInformationPtr& si) : BITstar(si) {
+    plannerProgressProperties_.clear();
+  }
+};
+}  // namespace
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace ot = ompl::tools;
@@ -144,7 +158,7 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
   auto irrts = std::make_shared<og::InformedRRTstar>(si);
   irrts->setRange(range_m);
   auto prms = std::make_shared<og::PRMstar>(si);
-  auto bits = std::make_shared<og::BITstar>(si);
+  auto bits = std::make_shared<BitStarWithoutProgress>(si);
   const std::map<std::string, std::string> ompl_name = {
       {"laplace", "laplace"}, {"RRT", "rrt"}, {"RRTConnect", "rrtconnect"}, {"RRTstar", "rrtstar"},
       {"InformedRRTstar", "informed_rrtstar"}, {"PRMstar", "prmstar"}, {"BITstar", "bitstar"},
