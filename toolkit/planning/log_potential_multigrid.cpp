@@ -158,7 +158,11 @@ struct MultigridCache : SolverCache {
   // W-cycle: plain aggregation's coarse corrections are too weak in a
   // V-cycle; a second coarse cycle per level cut BiCGStab's iterations 3-4x
   // on MovingAI maps (48 -> 17 on 8room_000) for about twice a V-cycle's work.
+  // On some maps (MovingAI maze512-1-0 with some goals) the W-cycle's second
+  // coarse pass amplifies and BiCGStab stalls; the solver then drops to the
+  // V-cycle for good (see newton()).
   int cycle_index = 2;
+  bool converged = false;  // did the last solve_step reach its tolerance
 
   void build(const FreeMask& mask, std::size_t goal_cell, const std::vector<int>& order) {
     width = mask.width;
@@ -302,7 +306,9 @@ struct MultigridCache : SolverCache {
     std::fill(delta.begin(), delta.end(), 0.0);
     rhat = r;
     const double bnorm = std::sqrt(dot(r, r));
+    converged = true;
     if (bnorm == 0) return 0;
+    converged = false;
     double rho = 1, alpha = 1, omega = 1;
     int it = 0;
     while (it < max_it) {
@@ -318,6 +324,7 @@ struct MultigridCache : SolverCache {
       for (int i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
       if (std::sqrt(dot(s, s)) <= rel * bnorm) {
         for (int i = 0; i < n; ++i) delta[i] += alpha * ph[i];
+        converged = true;
         break;
       }
       precondition(s, sh);
@@ -328,7 +335,11 @@ struct MultigridCache : SolverCache {
         delta[i] += alpha * ph[i] + omega * sh[i];
         r[i] = s[i] - omega * t[i];
       }
-      if (std::sqrt(dot(r, r)) <= rel * bnorm || omega == 0) break;
+      if (std::sqrt(dot(r, r)) <= rel * bnorm) {
+        converged = true;
+        break;
+      }
+      if (omega == 0 || !std::isfinite(omega)) break;
     }
     return it;
   }
@@ -353,7 +364,11 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     // residual (Eisenstat and Walker's idea, in its simplest form). A loose
     // solve can give a wild step; such a step is undone and redone accurately.
     const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.1 * res, opts.newton_linear_rel, 0.1);
-    const int its = mg.solve_step(rel, 200);
+    int its = mg.solve_step(rel, mg.cycle_index > 1 ? 60 : 300);
+    if (!mg.converged && mg.cycle_index > 1) {
+      mg.cycle_index = 1;
+      its += mg.solve_step(rel, 300);
+    }
     linear += its;
     saved.resize(mg.cell_of.size());
     for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
