@@ -3,6 +3,10 @@
 name: occlusion
 family: occlusion
 seed: 5
+# The passer-by stops on purpose in the 1.5 m gap between robot and target
+# (0.75 m from each, no contact): the social-force avoidance would push it
+# out of the line of sight, so it is off for this family.
+avoid_collisions: false
 duration_s: 32
 world:
   corridor:

@@ -182,8 +182,9 @@ PersonSpec read_person(const ConfigReader& p, std::size_t index) {
 
 Scenario parse_scenario(const ConfigReader& cfg) {
   cfg.allow_only({"name", "family", "seed", "duration_s", "rate_hz", "world", "people", "robot", "odometry",
-                  "laser", "camera", "gait"});
+                  "laser", "camera", "gait", "avoid_collisions"});
   Scenario s;
+  cfg.get("avoid_collisions", s.avoid_collisions);
   s.file = cfg.file();
   cfg.get("name", s.name);
   cfg.get("family", s.family);

@@ -85,6 +85,7 @@ struct Scenario {
   Pose2 robot_start{0.5, 0.0, 0.0};
   RobotOptions robot;
   OdometryNoise odometry;
+  bool avoid_collisions = true;  // walkers dodge each other, the robot, walls, obstacles (crowd.hpp)
   bool return_home = false;
   double return_wait_s = 1.0;  // after the target stops
   LaserSpec laser;

@@ -8,6 +8,7 @@
 #include "core/rng.hpp"
 #include "experiments/sim/appearance.hpp"
 #include "experiments/sim/camera_render.hpp"
+#include "experiments/sim/crowd.hpp"
 #include "experiments/sim/laser_sim.hpp"
 #include "experiments/sim/robot_motion.hpp"
 #include "experiments/sim/trajectory_file.hpp"
@@ -156,6 +157,9 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
   const PersonMotion& target = w.people[0];
   enum class Phase { Follow, Return, Home } phase = Phase::Follow;
   std::vector<PersonPose> poses(w.people.size());
+  AvoidanceOptions avoid;
+  avoid.enabled = s.avoid_collisions;
+  Crowd crowd(w.people, w.world, avoid);
   std::vector<std::int16_t> owner;
 
   std::optional<CameraRenderer> renderer;
@@ -183,8 +187,9 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
     if (k > 0) {
       for (int j = 1; j <= substeps; ++j) {
         const double tau = t - dt_scan + j * dt;
+        crowd.step(tau, dt, robot.pose().translation());
         if (phase == Phase::Follow) {
-          const PersonPose tp = target.at(tau);
+          const PersonPose tp = crowd.pose(0, tau);
           robot.step_follow(tp.exists ? &tp.pos_m : nullptr, dt);
           if (s.return_home && tau > target.end_s() + s.return_wait_s && std::abs(robot.v_mps()) < 0.02) {
             phase = Phase::Return;
@@ -201,7 +206,7 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
         }
       }
     }
-    for (std::size_t i = 0; i < w.people.size(); ++i) poses[i] = w.people[i].at(t);
+    for (std::size_t i = 0; i < w.people.size(); ++i) poses[i] = crowd.pose(i, t);
     const Pose2 rp = robot.pose();
     log.scans.push_back(simulate_scan(scene, s.laser, rp, poses, t, laser_rng, owner));
 

@@ -48,6 +48,53 @@ Rgb random_colour(Rng& rng, bool saturated) {
   auto q = [&](double v) { return std::uint8_t(std::lround(255 * std::clamp(v + m, 0.0, 1.0))); };
   return {q(r), q(g), q(b)};
 }
+bool segment_clear(const Waypoint& a, const Waypoint& b, const std::vector<Obstacle>& obs, double margin_m,
+                   const Obstacle** hit = nullptr) {
+  for (double u = 0; u <= 1.0; u += 0.01)
+    for (const auto& o : obs)
+      if (o.signed_distance(a.x_m + u * (b.x_m - a.x_m), a.y_m + u * (b.y_m - a.y_m)) < margin_m) {
+        if (hit) *hit = &o;
+        return false;
+      }
+  return true;
+}
+
+bool clear_of(const std::vector<Waypoint>& w, const std::vector<Obstacle>& obs, double margin_m) {
+  for (std::size_t i = 1; i < w.size(); ++i)
+    if (!segment_clear(w[i - 1], w[i], obs, margin_m)) return false;
+  return true;
+}
+
+// A walker along the corridor steers around each obstacle on its line: one
+// waypoint beside it, on the side with more room (within +-half_width_m of the
+// axis), a body's clearance away. Walkers also dodge at run time (crowd.hpp);
+// this plans the way round what would otherwise trap them.
+std::vector<Waypoint> detour(std::vector<Waypoint> w, const std::vector<Obstacle>& obs, double margin_m,
+                             double half_width_m) {
+  for (int pass = 0; pass < 8; ++pass) {
+    bool changed = false;
+    for (std::size_t i = 1; i < w.size() && !changed; ++i) {
+      const Obstacle* o = nullptr;
+      if (segment_clear(w[i - 1], w[i], obs, margin_m, &o)) continue;
+      const double ext = o->shape == Obstacle::Shape::Cylinder
+                             ? o->radius_m
+                             : 0.5 * (std::abs(std::cos(o->yaw_rad)) * o->size_y_m + std::abs(std::sin(o->yaw_rad)) * o->size_x_m);
+      const double left = o->y_m + ext + margin_m + 0.1, right = o->y_m - ext - margin_m - 0.1;
+      const double y = std::clamp((half_width_m - left) >= (right + half_width_m) ? left : right, -half_width_m,
+                                  half_width_m);
+      // Two waypoints, before and after the obstacle along the way.
+      const double ext_x = o->shape == Obstacle::Shape::Cylinder
+                               ? o->radius_m
+                               : 0.5 * (std::abs(std::cos(o->yaw_rad)) * o->size_x_m + std::abs(std::sin(o->yaw_rad)) * o->size_y_m);
+      const double dir = w[i].x_m >= w[i - 1].x_m ? 1.0 : -1.0, dx = ext_x + margin_m;
+      const Waypoint a{o->x_m - dir * dx, y, w[i].speed_mps, 0}, b{o->x_m + dir * dx, y, w[i].speed_mps, 0};
+      w.insert(w.begin() + long(i), {a, b});
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  return w;
+}
 }  // namespace
 
 SuiteSpec load_suite(const std::string& file) {
@@ -130,15 +177,10 @@ SuiteItem suite_item(const SuiteSpec& suite, const std::vector<Scenario>& famili
       const double y0 = (2 * U(rng) - 1) * half, y1 = (2 * U(rng) - 1) * half;
       const double x0 = towards ? L - 0.5 : 0.5 + 0.5 * U(rng), x1 = towards ? 0.5 : L - 0.5;
       const double v = (0.8 + 0.6 * U(rng)) * ps;
-      p.waypoints = {{x0, y0, v, 0}, {x1, y1, v, 0}};
+      p.waypoints = detour({{x0, y0, v, 0}, {x1, y1, v, 0}}, s.obstacles, p.body_radius_m + 0.05, half);
       p.start_s = s.duration_s * 0.6 * U(rng);
       p.leave_at_end = true;
-      // Keep only walkers whose line misses every obstacle (they do not steer).
-      bool clear = true;
-      for (double u = 0; u <= 1.0 && clear; u += 0.01)
-        for (const auto& o : s.obstacles)
-          if (o.signed_distance(x0 + u * (x1 - x0), y0 + u * (y1 - y0)) < p.body_radius_m + 0.05) clear = false;
-      if (clear) s.people.push_back(p);
+      if (clear_of(p.waypoints, s.obstacles, p.body_radius_m + 0.05)) s.people.push_back(p);
     }
   }
   s.name = s.family + "-" + std::to_string(index);

@@ -158,3 +158,30 @@ TEST_CASE("the suite file loads every family and varies the draws") {
     CHECK(same(it.scenario.people[1].clothes.shirt, it.scenario.people[0].clothes.shirt));
   }
 }
+
+TEST_CASE("suite walkers steer around obstacles on their line instead of being dropped") {
+  Scenario fam = load_scenario(family_file("paper_corridor"));
+  Obstacle box;
+  box.x_m = 10.0, box.y_m = 0.0, box.size_x_m = 0.6, box.size_y_m = 0.6, box.height_m = 1.0;
+  fam.obstacles = {box};
+  SuiteSpec suite;
+  suite.file = "test";
+  suite.weights = {1.0};
+  suite.extra_pedestrians_max = 3;
+  int walkers = 0, detoured = 0;
+  for (std::size_t i = 0; i < 30; ++i) {
+    const SuiteItem it = suite_item(suite, {fam}, i);
+    for (std::size_t k = fam.people.size(); k < it.scenario.people.size(); ++k) {
+      const auto& w = it.scenario.people[k].waypoints;
+      ++walkers;
+      detoured += w.size() > 2;
+      // Every leg of the way keeps a body's clearance from the box.
+      for (std::size_t j = 1; j < w.size(); ++j)
+        for (double u = 0; u <= 1.0; u += 0.01)
+          CHECK(box.signed_distance(w[j - 1].x_m + u * (w[j].x_m - w[j - 1].x_m),
+                                    w[j - 1].y_m + u * (w[j].y_m - w[j - 1].y_m)) >= 0.2);
+    }
+  }
+  CHECK(walkers > 20);   // about 1.5 per log are drawn
+  CHECK(detoured > 5);   // most lines along a 2 m corridor meet a box in the middle
+}

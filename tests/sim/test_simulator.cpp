@@ -201,3 +201,47 @@ TEST_CASE("a real ETH trajectory replays as a pedestrian") {
   CHECK(seen > 5);
   std::filesystem::remove(p);
 }
+
+TEST_CASE("walkers dodge each other and the robot instead of walking through them") {
+  test::TempDir tmp("sim");
+  // Two walkers head-on on the same line, and a third straight at the robot,
+  // which stands still (its target stands 1.5 m ahead of it).
+  const std::string people =
+      "people:\n"
+      "  - role: target\n"
+      "    path: [{x_m: 2.0, y_m: 0.0}]\n"
+      "  - role: pedestrian\n"
+      "    path: [{x_m: 4.0, y_m: 0.3}, {x_m: 16.0, y_m: 0.3, speed_mps: 1.0}]\n"
+      "  - role: pedestrian\n"
+      "    path: [{x_m: 16.0, y_m: 0.3}, {x_m: 4.0, y_m: 0.3, speed_mps: 1.0}]\n"
+      "  - role: pedestrian\n"
+      "    path: [{x_m: 12.0, y_m: -0.1}, {x_m: 0.2, y_m: -0.1, speed_mps: 0.8}]\n";
+  auto closest = [&](bool avoid) {
+    const std::string file = test::small_scenario(
+        tmp, avoid ? "a.yaml" : "b.yaml",
+        std::string("camera: {enabled: false}\navoid_collisions: ") + (avoid ? "true" : "false") + "\n", people);
+    const Log log = simulate(load_scenario(file), 1);
+    double people_m = 1e9, robot_m = 1e9;
+    for (const auto& t : log.truth) {
+      std::vector<Eigen::Vector2d> p;  // robot frame
+      for (const auto& o : t.others) p.emplace_back(o.x_m, o.y_m);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        robot_m = std::min(robot_m, p[i].norm());
+        for (std::size_t j = i + 1; j < p.size(); ++j) people_m = std::min(people_m, (p[i] - p[j]).norm());
+      }
+    }
+    return std::make_pair(people_m, robot_m);
+  };
+  const auto [people_off, robot_off] = closest(false);
+  const auto [people_on, robot_on] = closest(true);
+  MESSAGE("closest people / robot: " << people_off << " / " << robot_off << " m without avoidance, " << people_on
+                                     << " / " << robot_on << " m with");
+  // Without avoidance the scripted lines cross: the walkers meet head-on
+  // and the third walks through the robot.
+  CHECK(people_off < 0.1);
+  CHECK(robot_off < 0.15);
+  // With it nobody comes closer than about two body radii (0.5 m) or
+  // a body radius plus the robot's (0.55 m).
+  CHECK(people_on > 0.4);
+  CHECK(robot_on > 0.45);
+}
