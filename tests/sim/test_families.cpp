@@ -4,7 +4,9 @@
 
 #include <doctest/doctest.h>
 
+#include "core/error.hpp"
 #include "experiments/sim/camera_render.hpp"
+#include "test_support.hpp"
 #include "experiments/sim/scenario.hpp"
 #include "experiments/sim/simulator.hpp"
 #include "experiments/sim/suite.hpp"
@@ -184,4 +186,36 @@ TEST_CASE("suite walkers steer around obstacles on their line instead of being d
   }
   CHECK(walkers > 20);   // about 1.5 per log are drawn
   CHECK(detoured > 5);   // most lines along a 2 m corridor meet a box in the middle
+}
+
+TEST_CASE("ETH replay: real hotel walkers share the hall with the target and meet the robot") {
+  const std::string data = REQUIRE_SHARED_DATA("trajectories");
+  Scenario s = load_scenario(family_file("eth_replay"));
+  SimOptions opt;
+  opt.camera = false;
+  opt.data_dir = data.substr(0, data.size() - std::string("/trajectories").size());
+  const Log log = simulate(s, s.seed, opt);
+  std::size_t with_walkers = 0, oncoming = 0, walker_beams = 0;
+  for (const auto& t : log.truth) {
+    with_walkers += !t.others.empty();
+    for (const auto& o : t.others) oncoming += o.vx_mps < -0.3 && o.x_m > 0;
+    for (auto b : t.beam_owner) walker_beams += b > 0;
+  }
+  CHECK(with_walkers > 0.5 * log.truth.size());
+  CHECK(oncoming > 20);       // the two pairs walk towards the robot
+  CHECK(walker_beams > 500);  // and the laser sees their legs
+}
+
+TEST_CASE("ETH replay without the data: a clear error naming the trajectory file") {
+  Scenario s = load_scenario(family_file("eth_replay"));
+  SimOptions opt;
+  opt.camera = false;
+  opt.data_dir = std::string(TAGALONG_BINARY_DIR) + "/no-such-data";
+  for (auto& p : s.people) p.trajectory.file = p.replay ? "absent/" + p.trajectory.file : p.trajectory.file;
+  try {
+    simulate(s, 1, opt);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.field()) == "people[1].trajectory.file");
+  }
 }
