@@ -8,6 +8,7 @@ namespace tagalong::sim {
 RobotMotion::RobotMotion(Pose2 start, RobotOptions o, OdometryNoise n, std::uint64_t seed)
     : pose_(start), odom_(0, 0, 0), o_(o), n_(n), rng_(seed) {
   trail_.push_back(start.translation());
+  home_ = start.translation();
 }
 
 void RobotMotion::apply(double v_cmd, double w_cmd, double dt) {
@@ -51,6 +52,13 @@ void RobotMotion::begin_return() {
   returning_ = true;
   trail_.push_back(pose_.translation());
   std::reverse(trail_.begin(), trail_.end());
+  return_index_ = 0;
+}
+
+void RobotMotion::set_return_path(std::vector<Eigen::Vector2d> path) {
+  if (path.empty()) return;
+  returning_ = true;
+  trail_ = std::move(path);
   return_index_ = 0;
 }
 

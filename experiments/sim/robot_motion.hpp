@@ -36,6 +36,9 @@ class RobotMotion {
   // One step back along the recorded path (reversed); true when home.
   bool step_return(double dt_s);
   void begin_return();
+  // Replaces the way back by a planned path (robot end first, home last).
+  void set_return_path(std::vector<Eigen::Vector2d> path);
+  const Eigen::Vector2d& home() const { return home_; }
 
   const Pose2& pose() const { return pose_; }
   const Pose2& odometry() const { return odom_; }
@@ -50,7 +53,8 @@ class RobotMotion {
   RobotOptions o_;
   OdometryNoise n_;
   Rng rng_;
-  std::vector<Eigen::Vector2d> trail_;  // true positions, for the way back
+  std::vector<Eigen::Vector2d> trail_;  // true positions, for the way back (then the way back itself)
+  Eigen::Vector2d home_;
   std::size_t return_index_ = 0;
   bool returning_ = false;
 };

@@ -206,7 +206,9 @@ Scenario parse_scenario(const ConfigReader& cfg) {
 
   const ConfigReader r = cfg.child("robot");
   r.allow_only({"x_m", "y_m", "theta_deg", "max_speed_mps", "max_turn_radps", "max_accel_mps2",
-                "follow_distance_m", "speed_gain", "turn_gain", "return_home", "return_wait_s"});
+                "follow_distance_m", "speed_gain", "turn_gain", "return_home", "return_wait_s", "return_planner"});
+  r.get("return_planner", s.return_planner);
+  if (s.return_planner != "laplace" && s.return_planner != "trail") r.fail("return_planner", "must be laplace or trail");
   r.get("x_m", s.robot_start.x_m);
   r.get("y_m", s.robot_start.y_m);
   s.robot_start.theta_rad = get_deg(r, "theta_deg", 0.0);

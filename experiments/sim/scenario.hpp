@@ -87,6 +87,7 @@ struct Scenario {
   OdometryNoise odometry;
   bool avoid_collisions = true;  // walkers dodge each other, the robot, walls, obstacles (crowd.hpp)
   bool return_home = false;
+  std::string return_planner = "laplace";  // or "trail": pure pursuit on the outward trail
   double return_wait_s = 1.0;  // after the target stops
   LaserSpec laser;
   CameraSpec camera;

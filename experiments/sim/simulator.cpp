@@ -9,6 +9,7 @@
 #include "experiments/sim/appearance.hpp"
 #include "experiments/sim/camera_render.hpp"
 #include "experiments/sim/crowd.hpp"
+#include "experiments/sim/return_planner.hpp"
 #include "experiments/sim/laser_sim.hpp"
 #include "experiments/sim/robot_motion.hpp"
 #include "experiments/sim/trajectory_file.hpp"
@@ -177,6 +178,7 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
     log.camera = camera_model(s.camera);
     renderer.emplace(w.world, caster, *log.camera, s.camera.lighting_variation, derive_seed(seed, 3));
   }
+  std::optional<ReturnPlanner> planner;
   double next_frame_s = 0;
   cv::Mat frame_bgr;  // reused for every frame
 
@@ -195,6 +197,17 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
             phase = Phase::Return;
             robot.begin_return();
             at["return_start_s"] = std::to_string(tau);
+            if (s.return_planner == "laplace") {
+              // Plan home on the map known now; pure pursuit on the trail if that fails.
+              // The known map: walls and the obstacles there from the start
+              // (what the outward way showed); later ones are found by the laser.
+              planner.emplace(w.world, 0.0, robot.home());
+              const auto path = planner->plan(robot.pose().translation());
+              at["return_planner"] = path.empty() ? "laplace failed (" + planner->message + "), trail" : "laplace";
+              if (!path.empty()) robot.set_return_path(path), at["return_path_0_m"] = path_text(path);
+            } else {
+              at["return_planner"] = "trail";
+            }
           }
         } else if (phase == Phase::Return) {
           if (robot.step_return(dt)) {
@@ -209,6 +222,16 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
     for (std::size_t i = 0; i < w.people.size(); ++i) poses[i] = crowd.pose(i, t);
     const Pose2 rp = robot.pose();
     log.scans.push_back(simulate_scan(scene, s.laser, rp, poses, t, laser_rng, owner));
+    if (phase == Phase::Return && planner) {
+      std::vector<Eigen::Vector2d> path;
+      if (planner->sees_new_obstacle(log.scans.back(), rp, t, path)) {
+        // A new obstacle in laser range: written into the map, re-planned from here.
+        robot.set_return_path(path);
+        const int n = planner->plans - 1;
+        at["return_path_" + std::to_string(n) + "_m"] = path_text(path);
+        at["return_replan_s"] += (at["return_replan_s"].empty() ? "" : ";") + std::to_string(t);
+      }
+    }
 
     OdometrySample od;
     od.stamp_s = t;

@@ -134,7 +134,7 @@ TEST_CASE("return way: the new obstacle is absent on the way out and seen on the
     const Pose2& rp = r.log.truth[k].robot_world;
     int on = 0;
     for (std::size_t i = 0; i < sc.size(); ++i) {
-      if (!sc.is_valid(i)) continue;
+      if (!sc.is_valid(i) || r.log.truth[k].beam_owner[i] >= 0) continue;  // not the target's legs
       const Eigen::Vector2d p = rp * (sc.mount * sc.point(i));
       on += o.signed_distance(p.x(), p.y()) < 0.05;
     }
@@ -143,6 +143,29 @@ TEST_CASE("return way: the new obstacle is absent on the way out and seen on the
   }
   CHECK(before == 0);
   CHECK(after > 50);
+  // The box stands on the outward trail: the trail passes within its footprint's reach.
+  double trail_gap = 1e9, back_gap = 1e9;
+  for (const auto& t : r.log.truth) {
+    const double d = o.signed_distance(t.robot_world.x_m, t.robot_world.y_m);
+    if (t.stamp_s < o.appear_s) trail_gap = std::min(trail_gap, d);
+    if (t.stamp_s > back_s) back_gap = std::min(back_gap, d);
+  }
+  const auto& at = r.log.info.attributes;
+  MESSAGE("planner: " << at.at("return_planner") << ", replanned at " << (at.count("return_replan_s") ? at.at("return_replan_s") : "-")
+                      << " s; outward trail " << trail_gap << " m from the box, way back " << back_gap << " m");
+  CHECK(trail_gap < 0.0);
+  // The way back is planned (Laplace potential), re-planned once the laser
+  // sees the box, and keeps the robot's radius clear of it; the robot gets home.
+  CHECK(at.at("return_planner") == "laplace");
+  REQUIRE(at.count("return_replan_s"));
+  const double replan_s = std::stod(at.at("return_replan_s"));
+  CHECK(replan_s > back_s);
+  CHECK(!at.at("return_path_0_m").empty());
+  CHECK(!at.at("return_path_1_m").empty());
+  CHECK(back_gap > 0.15);
+  REQUIRE(at.count("return_end_s"));
+  const Pose2& end = r.log.truth.back().robot_world;
+  CHECK(std::hypot(end.x_m - r.s.robot_start.x_m, end.y_m - r.s.robot_start.y_m) < 0.3);
 }
 
 TEST_CASE("the suite file loads every family and varies the draws") {
