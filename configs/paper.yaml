@@ -78,6 +78,8 @@ mapping:
   odometry_jump_deg: 90.0
   max_correction_m: 1.0       # ICP moving this far from odometry is a wrong lock
   max_correction_deg: 30.0
+  strong_match_residual_m: 0.02      # ...but a larger rotation is kept when ICP fits this well
+  strong_match_inlier_fraction: 0.5  # (odometry can miss a turn: seattle scan 27 lost 80 deg)
   points:
     max_range_m: 30.0         # farther returns are too sparse to match
     normal_half_window: 3     # line fit over 7 neighbouring beams
@@ -100,6 +102,7 @@ mapping:
     good_inlier_fraction: 0.6
     hypothesis_rot_step_deg: 10.0
     hypothesis_rot_count: 2
+    hypothesis_early_stop: true  # +-20 deg only when +-10 found nothing good (time)
     degenerate_ratio: 0.02    # corridor test: eigenvalue share of the largest
   pcl_icp:                    # baseline: PCL point-to-point ICP, 2-D estimation
     max_iterations: 50

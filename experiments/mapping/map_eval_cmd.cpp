@@ -80,10 +80,10 @@ int run_map_eval(const MapEvalOptions& o) {
                                {"ms_per_pair", m.ms_per_pair}});
       if (!o.json)
         std::printf("%-9s | %12.4f / %-12.4f | %12.3f / %-12.3f | %7.3f | %6.3f | %8.2f | %7.3f  %zu (degenerate %zu)"
-                    "  RPE10 rot %.2f deg\n",
+                    "  RPE10 rot %.2f deg, %.1f iterations/pair\n",
                     m.name.c_str(), m.rpe1.trans_mean_m, m.rpe1.trans_rms_m, m.rpe1.rot_mean_deg,
                     m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
-                    m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg);
+                    m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg, m.iterations_mean);
     }
     for (const auto& [name, rc] : removal) {
       jl["moving_objects"][name] = {{"person_cells", rc.person_cells},

@@ -5,11 +5,13 @@ namespace tagalong::mapping {
 MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   MappingOptions o;
   c.allow_only({"points", "icp", "pcl_icp", "grid", "odometry_jump_m", "odometry_jump_deg", "max_correction_m",
-                "max_correction_deg"});
+                "max_correction_deg", "strong_match_residual_m", "strong_match_inlier_fraction"});
   c.get("odometry_jump_m", o.odometry_jump_m);
   c.get("odometry_jump_deg", o.odometry_jump_deg);
   c.get("max_correction_m", o.max_correction_m);
   c.get("max_correction_deg", o.max_correction_deg);
+  c.get("strong_match_residual_m", o.strong_match_residual_m);
+  c.get("strong_match_inlier_fraction", o.strong_match_inlier_fraction);
   const ConfigReader p = c.child("points");
   p.allow_only({"max_range_m", "normal_half_window", "normal_max_gap_m", "normal_max_flatness"});
   p.get("max_range_m", o.points.max_range_m);
@@ -20,6 +22,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   i.allow_only({"max_iterations", "max_corr_dist_start_m", "max_corr_dist_end_m", "gate_shrink", "settle_trans_m", "settle_rot_rad", "trim_fraction",
                 "cauchy_min_m", "cauchy_gate_share", "converge_trans_m", "converge_rot_rad", "min_correspondences",
                 "min_inlier_fraction", "good_inlier_fraction", "hypothesis_rot_step_deg", "hypothesis_rot_count",
+                "hypothesis_early_stop",
                 "degenerate_ratio"});
   i.get("max_iterations", o.icp.max_iterations);
   i.get("max_corr_dist_start_m", o.icp.max_corr_dist_start_m);
@@ -37,6 +40,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   i.get("good_inlier_fraction", o.icp.good_inlier_fraction);
   i.get("hypothesis_rot_step_deg", o.icp.hypothesis_rot_step_deg);
   i.get("hypothesis_rot_count", o.icp.hypothesis_rot_count);
+  i.get("hypothesis_early_stop", o.icp.hypothesis_early_stop);
   i.get("degenerate_ratio", o.icp.degenerate_ratio);
   if (!(o.icp.gate_shrink > 0 && o.icp.gate_shrink <= 1)) i.fail("gate_shrink", "must be in (0, 1]");
   if (!(o.icp.trim_fraction >= 0 && o.icp.trim_fraction < 1)) i.fail("trim_fraction", "must be in [0, 1)");

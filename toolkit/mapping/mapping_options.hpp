@@ -22,6 +22,13 @@ struct MappingOptions {
   // rejected (the match locked onto the wrong structure): odometry is kept.
   double max_correction_m = 1.0;
   double max_correction_deg = 30.0;
+  // ...except that a rotation beyond max_correction_deg is kept when our ICP
+  // matched strongly (RMS residual at most this and at least this share of
+  // inliers): odometry itself can miss a turn, and a wrong lock leaves a
+  // large residual. The translation bound always holds (a corridor slide can
+  // fit well).
+  double strong_match_residual_m = 0.02;
+  double strong_match_inlier_fraction = 0.5;
 
   // `section` is the `mapping` section (ConfigReader::child("mapping")).
   static MappingOptions from_yaml(const ConfigReader& section);

@@ -17,29 +17,45 @@ struct Pair {
 // Exact nearest reference point to y (reference base frame) within `gate`,
 // searched outward from y's beam in the reference's angular order. A point on
 // a ray at angle offset D from y's bearing is at least r*sin(D) away (r when
-// D >= 90 deg), so each direction stops once that bound passes the best so far.
+// D >= 90 deg), so each direction stops once that bound passes the best so
+// far: the stop is kept as a beam offset, recomputed only when the best
+// improves. `hint` (the last iteration's partner, or -1) primes the best so
+// that the walk is short from the start; the result is the same.
 int nearest_in_angular_order(const ScanPoints& ref, const Pose2& mount_inv, const Eigen::Vector2d& y,
-                             double gate, double& best_d2) {
+                             double gate, double& best_d2, int hint = -1) {
   const Eigen::Vector2d ys = mount_inv * y;
   const double rq = ys.norm();
   const double aq = std::atan2(ys.y(), ys.x());
   const double inc = ref.angle_increment_rad;
   const int nb = ref.beams;
-  int j0 = int(std::lround((aq - ref.angle_min_rad) / inc));
-  j0 = std::clamp(j0, 0, nb - 1);
+  const double jf = (aq - ref.angle_min_rad) / inc;  // y's fractional beam
+  const int j0 = std::clamp(int(std::lround(jf)), 0, nb - 1);
   best_d2 = gate * gate;
   int best = -1;
+  if (hint >= 0) {
+    const double d2 = (ref.pts[hint] - y).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = hint;
+    }
+  }
+  // Largest beam offset from jf that can still hold a point within best_d2.
+  const double ainc = std::abs(inc);
+  auto reach = [&](double d2) {
+    const double b = std::sqrt(d2);
+    return b >= rq ? double(nb) : std::asin(b / rq) / ainc;
+  };
+  double stop = reach(best_d2);
   for (int dir : {1, -1}) {
     for (int j = (dir > 0 ? j0 : j0 - 1); j >= 0 && j < nb; j += dir) {
-      const double d = std::abs(wrap_angle(ref.angle_min_rad + inc * j - aq));
-      const double bound = d < M_PI / 2 ? rq * std::sin(d) : rq;
-      if (bound * bound > best_d2) break;
+      if (std::abs(double(j) - jf) > stop) break;
       const int k = ref.point_of_beam[j];
       if (k < 0) continue;
       const double d2 = (ref.pts[k] - y).squaredNorm();
       if (d2 < best_d2) {
         best_d2 = d2;
         best = k;
+        stop = reach(d2);
       }
     }
   }
@@ -54,6 +70,7 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
   std::vector<Pair> pairs;
   pairs.reserve(cur.size());
   std::vector<double> absres;
+  std::vector<int> hint(cur.size(), -1);  // last iteration's partner per current point
   double gate = refine ? opt.max_corr_dist_end_m : opt.max_corr_dist_start_m;
   double L_used = 1.0;
   Eigen::Matrix3d H_last = Eigen::Matrix3d::Zero();
@@ -66,7 +83,8 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
       const Eigen::Vector2d& q = cur.pts[i];
       const Eigen::Vector2d y(T.x_m + c * q.x() - s * q.y(), T.y_m + s * q.x() + c * q.y());
       double d2 = 0;
-      const int k = nearest_in_angular_order(ref, mount_inv, y, gate, d2);
+      const int k = nearest_in_angular_order(ref, mount_inv, y, gate, d2, hint[i]);
+      hint[i] = k;
       if (k < 0 || !ref.has_normal[k]) continue;
       pairs.push_back({int(i), k, d2, ref.normal[k].dot(y - ref.pts[k])});
     }
@@ -232,7 +250,10 @@ PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, 
   best.hypotheses_tried = 1;
   int iters = best.iterations, tried = 1;
   if (!best.ok || best.inlier_fraction < opt.good_inlier_fraction) {
-    for (int k = 1; k <= opt.hypothesis_rot_count; ++k)
+    // Nearest rotations first; stop once one is good and beats the rest
+    // (most poor first tries are fixed by +-10 deg: the others cost time).
+    bool done = false;
+    for (int k = 1; k <= opt.hypothesis_rot_count && !done; ++k) {
       for (int sgn : {1, -1}) {
         const double off = sgn * k * opt.hypothesis_rot_step_deg * M_PI / 180.0;
         PlIcpResult r = run_once(reference, current, Pose2(seed.x_m, seed.y_m, wrap_angle(seed.theta_rad + off)), opt,
@@ -241,6 +262,8 @@ PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, 
         ++tried;
         if (better(r, best)) best = r;
       }
+      done = opt.hypothesis_early_stop && best.ok && best.inlier_fraction >= opt.good_inlier_fraction;
+    }
   }
   best.iterations = iters;
   best.hypotheses_tried = tried;

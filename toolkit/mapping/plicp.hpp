@@ -40,6 +40,7 @@ struct PlIcpOptions {
   // hypotheses for keyframes ~20 deg apart with a poor odometry prior).
   double hypothesis_rot_step_deg = 10.0;
   int hypothesis_rot_count = 2;        // each side: +-10, +-20 deg
+  bool hypothesis_early_stop = true;   // skip the farther rotations once a nearer one is good
   // A direction of the information matrix (rotation scaled by the mean point
   // distance) with eigenvalue below this share of the largest is degenerate.
   double degenerate_ratio = 0.02;

@@ -139,9 +139,11 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         ++res.pairs;
         if (ok) {
           const Pose2 corr = odo[k].between(u);
+          const bool strong = matcher == Matcher::PlIcp && rep.residual_m <= opt.strong_match_residual_m &&
+                              rep.inlier_fraction >= opt.strong_match_inlier_fraction;
           // Without trusted odometry there is nothing to bound the match by.
           if (!finite(u) || (trusted[k] && (corr.translation().norm() > opt.max_correction_m ||
-                                            std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg))) {
+                                            (!strong && std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg)))) {
             rep.failure = "correction beyond bounds";
             note(res.messages, "scan " + std::to_string(k) + ": match too far from odometry, step on odometry");
             u = odo[k];
