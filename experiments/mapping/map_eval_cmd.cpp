@@ -53,7 +53,7 @@ int run_map_eval(const MapEvalOptions& o) {
       }
       if (o.worst > 0 || !o.dump_dir.empty())
         eval::report_worst_pairs(log, le.log, le.methods[1], le.methods[0], o.worst ? o.worst : 10, o.dump_dir,
-                                 std::cerr);
+                                 std::cerr, opt);
     } catch (const std::exception& e) {
       ++failed;
       std::cerr << "map-eval: " << path << ": " << e.what() << " (skipped)\n";

@@ -7,6 +7,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/plicp.hpp"
+#include "mapping/scan_points.hpp"
+
 namespace tagalong::eval {
 namespace {
 
@@ -47,7 +50,8 @@ void draw_pair(const Log& log, std::size_t k, const Pose2& ref_motion, const Pos
 }  // namespace
 
 void report_worst_pairs(const Log& log, const std::string& log_name, const MethodEval& method,
-                        const MethodEval& odometry, std::size_t count, const std::string& dump_dir, std::ostream& out) {
+                        const MethodEval& odometry, std::size_t count, const std::string& dump_dir, std::ostream& out,
+                        const mapping::MappingOptions& opt) {
   const auto& ref = log.reference_poses;
   const std::size_t n = std::min({method.poses.size(), ref.size(), odometry.poses.size()});
   std::vector<PairError> errs;
@@ -57,7 +61,9 @@ void report_worst_pairs(const Log& log, const std::string& log_name, const Metho
   if (!dump_dir.empty()) std::filesystem::create_directories(dump_dir);
   char line[512];
   out << "worst " << errs.size() << " pairs of " << method.name << " on " << log_name
-      << " (k: error m/deg, odometry error m/deg, reference step m/deg, matcher report)\n";
+      << " (k: error m/deg, odometry error m/deg, reference step m/deg, matcher report; 'from ref': where our ICP"
+         " seeded at the reference motion itself ends, m/deg from it - far means the scans' best local fit disagrees"
+         " with the reference)\n";
   for (const auto& e : errs) {
     const PairError o = error_of(odometry.poses, ref, e.k);
     const Pose2 rm = ref[e.k - 1].between(ref[e.k]);
@@ -69,6 +75,16 @@ void report_worst_pairs(const Log& log, const std::string& log_name, const Metho
       std::snprintf(line, sizeof line, " | %s inl %.2f res %.3f hyp %d it %d%s %s", r.matched ? "used" : "ODOM",
                     r.inlier_fraction, r.residual_m, r.hypotheses, r.iterations, r.degenerate ? " DEGEN" : "",
                     r.failure.c_str());
+      out << line;
+    }
+    {
+      mapping::PlIcpOptions o = opt.icp;
+      o.hypothesis_rot_count = 0;
+      const auto r = mapping::match_plicp(mapping::prepare_scan(log.scans[e.k - 1], opt.points),
+                                          mapping::prepare_scan(log.scans[e.k], opt.points), rm, o);
+      const Pose2 d = rm.inverse() * r.motion;
+      std::snprintf(line, sizeof line, " | from ref %.3f / %.2f%s", d.translation().norm(),
+                    std::abs(d.theta_rad) * 180.0 / M_PI, r.ok ? "" : " (failed)");
       out << line;
     }
     out << "\n";
