@@ -50,9 +50,9 @@ tracking:
   d_a_mm: 50            # Eq. 10-12 neighbourhood (paper, section 6.2)
   eval_scope: near      # V only at points near the particles (section 3.1); "all" for figures / Table 1
   eval_radius_m: 1.0    # "near" = within this of the predicted particle centroid (our choice)
-  color_downsample: 4   # colour histograms on a 1/4-size frame (speed; our choice)
-  hog_snap: 24          # HOG boxes snapped to 1/24 of their height and scored once per frame (speed; our choice)
-  hog_pyramid: false    # HOG by resizing each box to the window, not a per-frame pyramid (faster for few boxes)
+  color_samples: 800    # C from ~800 grid-sampled pixels per box, 0 = every pixel (speed; our choice; C within 0.05 of every pixel, tested)
+  hog_snap: 24          # H/C boxes snapped to 1/24 of their height and scored once per frame (speed; our choice)
+  hog_path: fast        # H: box area-averaged to the window, only the model's blocks (fast | resize | pyramid)
   lost_support_min: 0.05  # lost when the best particle weight exp(-D^2/2s^2) V stays below this ...
   lost_frames: 3          # ... for this many frames (our choice)
   reacquire_min_c: 0.5    # re-acquire at the best colour match if its Bhattacharyya >= this (our choice)
@@ -131,10 +131,12 @@ planning:
   # metric scale) are planned with radius 0 by the benchmark.
   robot_radius_m: 0.25
   unknown_is_obstacle: true   # our choice: never return through unmapped space
-  solver: direct              # direct LDL^T, or red_black_sor (the reference)
+  solver: multigrid           # multigrid (log-space Newton, the fast one), direct (LDL^T), or red_black_sor (the reference)
   residual_tol: 1.0e-6        # relative Laplace residual at which both solvers stop (our choice)
   max_sweeps: 200000
   sor_omega: 1.0              # 1 = red-black Gauss-Seidel (the reference); see planning_options.hpp
   threads: 0
   step_cells: 0.5             # gradient-descent step, cells (our choice)
-  resolve_budget_per_cell: 10.0  # warm re-solve gives up (full solve) after this many updates per free cell
+  resolve_budget_per_cell: 10.0  # work-list re-solve (direct / red_black_sor) gives up (full solve) after this many updates per free cell
+  newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-8 are needed)
+  newton_linear_rel: 1.0e-3   # multigrid: each Newton step's BiCGStab stops at this relative residual (our choice, tuned for speed)

@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/error.hpp"
+
 namespace tagalong::sim {
 
 namespace {
@@ -41,12 +43,15 @@ CameraModel camera_model(const CameraSpec& s) {
   m.y_m = s.y_m;
   m.z_m = s.z_m;
   m.yaw_rad = s.yaw_rad;
+  m.pitch_rad = s.pitch_rad;
+  m.roll_rad = s.roll_rad;
   return CameraModel(CameraModel::from_fov(s.width_px, s.height_px, s.hfov_rad), m);
 }
 
 CameraRenderer::CameraRenderer(const World& world, const GridRayCaster& grid, const CameraModel& cam,
                                double lighting_variation, std::uint64_t seed)
-    : world_(world), grid_(grid), cam_(cam), lighting_(lighting_variation) {
+    : world_(world), grid_(grid), cam_(cam), view_cam_(cam), lighting_(lighting_variation) {
+  setup_tilt();
   cv::RNG rng(seed);
   lamp_phase_ = rng.uniform(0.0, 3.0);
   noise_.create(256, 256, CV_32F);
@@ -72,6 +77,61 @@ CameraRenderer::CameraRenderer(const World& world, const GridRayCaster& grid, co
   }
 }
 
+void CameraRenderer::setup_tilt() {
+  const CameraMount& m = cam_.mount();
+  if (m.pitch_rad == 0 && m.roll_rad == 0) return;
+  // Rotating a camera about its optical centre maps its picture by the
+  // homography K R K^-1, exactly. So a tilted camera renders through a level
+  // one (same centre, same yaw, same focal length; large enough to hold
+  // every ray the tilted one sees) whose picture is then warped.
+  tilted_ = true;
+  CameraMount lm = m;
+  lm.pitch_rad = lm.roll_rad = 0;
+  const CameraIntrinsics& kr = cam_.intrinsics();
+  const CameraModel level_probe(kr, lm);
+  const Eigen::Vector3d t(m.x_m, m.y_m, m.z_m);
+  Eigen::Matrix3d Rt_real, Rt_level;  // base axes in camera coordinates (R^T)
+  for (int i = 0; i < 3; ++i) {
+    Rt_real.col(i) = cam_.base_to_camera(t + Eigen::Vector3d::Unit(i));
+    Rt_level.col(i) = level_probe.base_to_camera(t + Eigen::Vector3d::Unit(i));
+  }
+  const Eigen::Matrix3d level_to_real = Rt_real * Rt_level.transpose();  // ray in level coords -> real coords
+  double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
+  for (int c = 0; c < 4; ++c) {
+    const double u = (c & 1) ? kr.width_px : 0, v = (c & 2) ? kr.height_px : 0;
+    const Eigen::Vector3d ray_r((u - 0.5 - kr.cx_px) / kr.fx_px, (v - 0.5 - kr.cy_px) / kr.fy_px, 1.0);
+    const Eigen::Vector3d ray_l = level_to_real.transpose() * ray_r;
+    if (ray_l.z() < 0.1) throw RuntimeError("camera tilted too far to render through a level camera");
+    umin = std::min(umin, kr.fx_px * ray_l.x() / ray_l.z());
+    umax = std::max(umax, kr.fx_px * ray_l.x() / ray_l.z());
+    vmin = std::min(vmin, kr.fy_px * ray_l.y() / ray_l.z());
+    vmax = std::max(vmax, kr.fy_px * ray_l.y() / ray_l.z());
+  }
+  CameraIntrinsics kv = kr;
+  kv.width_px = std::min(4096, int(std::ceil(umax - umin)) + 4);
+  kv.height_px = std::min(4096, int(std::ceil(vmax - vmin)) + 4);
+  kv.cx_px = -umin + 2;
+  kv.cy_px = -vmin + 2;
+  view_cam_ = CameraModel(kv, lm);
+  Eigen::Matrix3d Kr, Kv;
+  Kr << kr.fx_px, 0, kr.cx_px, 0, kr.fy_px, kr.cy_px, 0, 0, 1;
+  Kv << kv.fx_px, 0, kv.cx_px, 0, kv.fy_px, kv.cy_px, 0, 0, 1;
+  const Eigen::Matrix3d Hm = Kr * level_to_real * Kv.inverse();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) level_to_real_(r, c) = Hm(r, c);
+}
+
+cv::Rect2d CameraRenderer::to_real(const cv::Rect2d& r) const {
+  if (!tilted_) return r;
+  const std::vector<cv::Point2d> in{{r.x, r.y}, {r.x + r.width, r.y}, {r.x, r.y + r.height},
+                                    {r.x + r.width, r.y + r.height}};
+  std::vector<cv::Point2d> out;
+  cv::perspectiveTransform(in, out, level_to_real_);
+  double x0 = 1e18, x1 = -1e18, y0 = 1e18, y1 = -1e18;
+  for (const auto& p : out) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
 float CameraRenderer::light(double x, double y) const {
   // Ceiling lamps every 3 m along x (and y, for maps that are not corridors);
   // tabulated, as it is looked up for every floor pixel.
@@ -87,7 +147,7 @@ void CameraRenderer::columns(const Pose2& robot, std::vector<Column>& cols) cons
     cols = cache_;
     return;
   }
-  columns_uncached(robot, cols, cam_.intrinsics());
+  columns_uncached(robot, cols, view_cam_.intrinsics());
   cache_ = cols;
   cache_pose_ = robot;
   cache_valid_ = true;
@@ -95,7 +155,7 @@ void CameraRenderer::columns(const Pose2& robot, std::vector<Column>& cols) cons
 
 void CameraRenderer::columns_uncached(const Pose2& robot, std::vector<Column>& cols,
                                       const CameraIntrinsics& k) const {
-  const View v = view_of(robot, cam_);
+  const View v = view_of(robot, view_cam_);
   cols.resize(k.width_px);
   for (int u = 0; u < k.width_px; ++u) {
     const double xn = (u - k.cx_px) / k.fx_px;
@@ -119,8 +179,8 @@ void CameraRenderer::columns_uncached(const Pose2& robot, std::vector<Column>& c
 
 std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::vector<PersonPose>& people,
                                                const std::vector<FigureStyle>& styles, double t_s) const {
-  const CameraIntrinsics& k = cam_.intrinsics();
-  const View v = view_of(robot, cam_);
+  const CameraIntrinsics& k = view_cam_.intrinsics();
+  const View v = view_of(robot, view_cam_);
   std::vector<Billboard> out;
   auto add = [&](double x, double y, double width, double z0, double z1, Rgb col, bool ell, int owner, int part,
                  double depth_bias) {
@@ -138,6 +198,14 @@ std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::ve
     if (!p.exists) continue;
     const FigureStyle& st = styles[i];
     const double H = st.height_m;
+    if (st.cutout && !st.cutout->bgra.empty()) {
+      // A real person: one upright picture, feet on the floor, as wide as its aspect says.
+      const double aspect = double(st.cutout->bgra.cols) / st.cutout->bgra.rows;
+      const std::size_t before = out.size();
+      add(p.pos_m.x(), p.pos_m.y(), aspect * H, 0.0, H, st.clothes.shirt, false, int(i), 4, 0);
+      if (out.size() > before) out.back().cut = st.cutout.get();
+      continue;
+    }
     const Clothes& c = st.clothes;
     // Proportions of an adult: legs to 47 %, torso to 82 %, head above.
     for (const auto& leg : p.legs_m) add(leg.x(), leg.y(), 0.13, 0.0, 0.47 * H, c.trousers, false, int(i), 0, 0);
@@ -177,6 +245,14 @@ std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::ve
 }
 
 namespace {
+// Alpha (0..255) of a cut-out billboard at pixel (u, v), nearest sample.
+inline int cut_alpha(const Billboard& b, int u, int v) {
+  const cv::Mat& m = b.cut->bgra;
+  const int x = std::clamp(int((u + 0.5 - b.u0) / (b.u1 - b.u0) * m.cols), 0, m.cols - 1);
+  const int y = std::clamp(int((v + 0.5 - b.v0) / (b.v1 - b.v0) * m.rows), 0, m.rows - 1);
+  return m.ptr<cv::Vec4b>(y)[x][3];
+}
+
 // Calls f(u, v) for every pixel of the billboard inside the image.
 template <typename F>
 void raster(const Billboard& b, int W, int H, F&& f) {
@@ -198,9 +274,54 @@ void raster(const Billboard& b, int W, int H, F&& f) {
 }
 }  // namespace
 
+namespace {
+// Draws a cut-out person (billboard part 4) with lighting `shade`, clipped
+// per column by the wall depth `wall_depth(u)`.
+template <typename WallDepth>
+void draw_cutout(const Billboard& b, float shade, WallDepth&& wall_depth, cv::Mat& img) {
+  const int W = img.cols, H = img.rows;
+  // Shrink the picture to about the figure's size first (area averaging, no
+  // aliasing), then sample it bilinearly per pixel; enlarge by sampling only.
+  const cv::Mat& src0 = b.cut->bgra;
+  const double bw = b.u1 - b.u0, bh = b.v1 - b.v0;
+  thread_local cv::Mat small;
+  const cv::Mat* src = &src0;
+  if (bh < src0.rows) {
+    cv::resize(src0, small, cv::Size(std::max(1, int(std::lround(bw))), std::max(1, int(std::lround(bh)))), 0, 0,
+               cv::INTER_AREA);
+    src = &small;
+  }
+  const double sx = src->cols / bw, sy = src->rows / bh;
+  const int u0 = std::max(0, int(std::ceil(b.u0 - 0.5))), u1 = std::min(W - 1, int(std::floor(b.u1 - 0.5)));
+  const int v0 = std::max(0, int(std::ceil(b.v0 - 0.5))), v1 = std::min(H - 1, int(std::floor(b.v1 - 0.5)));
+  const int cw = src->cols, ch = src->rows;
+  for (int v = v0; v <= v1; ++v) {
+    const double y = std::clamp((v + 0.5 - b.v0) * sy - 0.5, 0.0, ch - 1.0);
+    const int y0 = int(y), y1 = std::min(y0 + 1, ch - 1);
+    const float fy = float(y - y0);
+    const cv::Vec4b* r0 = src->ptr<cv::Vec4b>(y0);
+    const cv::Vec4b* r1 = src->ptr<cv::Vec4b>(y1);
+    cv::Vec3b* out = img.ptr<cv::Vec3b>(v);
+    for (int u = u0; u <= u1; ++u) {
+      if (b.depth_m >= wall_depth(u)) continue;  // behind the wall in this column
+      const double x = std::clamp((u + 0.5 - b.u0) * sx - 0.5, 0.0, cw - 1.0);
+      const int x0 = int(x), x1 = std::min(x0 + 1, cw - 1);
+      const float fx = float(x - x0);
+      float px[4];
+      for (int c = 0; c < 4; ++c)
+        px[c] = (1 - fy) * ((1 - fx) * r0[x0][c] + fx * r0[x1][c]) + fy * ((1 - fx) * r1[x0][c] + fx * r1[x1][c]);
+      const float a = px[3] * (1.0f / 255.0f);
+      if (a <= 0.004f) continue;
+      // Blend at the mask edge: the soft alpha mixes the person into what is behind.
+      for (int c = 0; c < 3; ++c) out[u][c] = sat8f(a * std::min(px[c] * shade, 255.0f) + (1 - a) * out[u][c]);
+    }
+  }
+}
+}  // namespace
+
 void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& figs, std::size_t n_people,
                            std::vector<PersonState*>& states) const {
-  const int W = cam_.intrinsics().width_px, H = cam_.intrinsics().height_px;
+  const int W = view_cam_.intrinsics().width_px, H = view_cam_.intrinsics().height_px;
   thread_local std::vector<Column> cols;
   columns(robot, cols);
   thread_local cv::Mat ids;
@@ -212,7 +333,7 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
   for (const Billboard& b : figs) {
     const short id = short(b.owner >= 0 ? b.owner : -2);
     raster(b, W, H, [&](int u, int v) {
-      if (b.depth_m < cols[u].depth_m) ids.at<short>(v, u) = id;
+      if (b.depth_m < cols[u].depth_m && (!b.cut || cut_alpha(b, u, v) >= 128)) ids.at<short>(v, u) = id;
     });
     if (b.owner < 0) continue;
     const int o = b.owner;
@@ -231,7 +352,8 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
     cv::Mat own = cv::Mat::zeros(clip.size(), CV_8U);
     for (const Billboard& b : figs)
       if (b.owner == int(p)) raster(b, W, H, [&](int u, int v) {
-          if (clip.contains({u, v})) own.at<std::uint8_t>(v - clip.y, u - clip.x) = 1;
+          if (clip.contains({u, v}) && (!b.cut || cut_alpha(b, u, v) >= 128))
+            own.at<std::uint8_t>(v - clip.y, u - clip.x) = 1;
         });
     total[p] = cv::countNonZero(own);
     visible[p] = cv::countNonZero(ids(clip) == short(p));
@@ -242,7 +364,8 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
     s->box_x_px = s->box_y_px = s->box_w_px = s->box_h_px = 0;
     s->visible_fraction = 0;
     if (!any[p] || total[p] <= 0 || visible[p] <= 0) continue;
-    const cv::Rect2d r = box[p] & cv::Rect2d(0, 0, W, H);
+    const cv::Rect2d r = to_real(box[p]) & cv::Rect2d(0, 0, cam_.intrinsics().width_px, cam_.intrinsics().height_px);
+    if (r.width <= 0 || r.height <= 0) continue;
     s->box_x_px = float(r.x);
     s->box_y_px = float(r.y);
     s->box_w_px = float(r.width);
@@ -252,12 +375,26 @@ void CameraRenderer::boxes(const Pose2& robot, const std::vector<Billboard>& fig
 }
 
 cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>& figs,
-                               const std::vector<PersonPose>& people, const std::vector<FigureStyle>& styles,
-                               double t_s) const {
-  (void)t_s;
-  const CameraIntrinsics& k = cam_.intrinsics();
+                               const std::vector<PersonPose>&, const std::vector<FigureStyle>&, double) const {
+  cv::Mat img;
+  render_into(robot, figs, img);
+  return img;
+}
+
+void CameraRenderer::render_into(const Pose2& robot, const std::vector<Billboard>& figs, cv::Mat& out) const {
+  // A tilted camera: the level picture, then the homography of the rotation.
+  thread_local cv::Mat level;
+  cv::Mat& img = tilted_ ? level : out;
+  render_level(robot, figs, img);
+  if (tilted_)
+    cv::warpPerspective(level, out, level_to_real_, cv::Size(cam_.intrinsics().width_px, cam_.intrinsics().height_px),
+                        cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+}
+
+void CameraRenderer::render_level(const Pose2& robot, const std::vector<Billboard>& figs, cv::Mat& img) const {
+  const CameraIntrinsics& k = view_cam_.intrinsics();
   const int W = k.width_px, H = k.height_px;
-  const View view = view_of(robot, cam_);
+  const View view = view_of(robot, view_cam_);
   thread_local std::vector<Column> cols;
   columns(robot, cols);
   // Floor, walls and ceiling are smooth: rendered at half resolution and
@@ -270,8 +407,12 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
   kh.fy_px = 0.5 * k.fy_px;
   kh.cx_px = 0.5 * (k.cx_px + 0.5) - 0.5;
   kh.cy_px = 0.5 * (k.cy_px + 0.5) - 0.5;
+  // Half-resolution column i is centred on full-resolution columns 2i and
+  // 2i + 1: it takes the wall of column 2i (a quarter of a half-resolution
+  // pixel off, invisible in the smooth background) instead of casting again.
   thread_local std::vector<Column> half_cols;
-  columns_uncached(robot, half_cols, kh);
+  half_cols.resize(kh.width_px);
+  for (int i = 0; i < kh.width_px; ++i) half_cols[i] = cols[std::min(2 * i, W - 1)];
   thread_local cv::Mat bg;
   bg.create(kh.height_px, kh.width_px, CV_8UC3);
   auto background = [&](const CameraIntrinsics& k, int W, int H, const std::vector<Column>& cols, cv::Mat& img) {
@@ -336,9 +477,15 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
   }
   };
   background(kh, kh.width_px, kh.height_px, half_cols, bg);
-  cv::Mat img;
   cv::resize(bg, img, cv::Size(W, H), 0, 0, cv::INTER_LINEAR);
   for (const Billboard& b : figs) {
+    if (b.cut) {
+      const double lx = view.cx_w + b.depth_m * view.fx, ly = view.cy_w + b.depth_m * view.fy;
+      // Crops are a little darker than the lit corridor: 1.15 brings them level.
+      const float shade = float(1.15 * light(lx, ly) / (1 + 0.03 * b.depth_m));
+      draw_cutout(b, shade, [&](int u) { return cols[u].depth_m; }, img);
+      continue;
+    }
     const double uc = 0.5 * (b.u0 + b.u1), hw = std::max(0.5 * (b.u1 - b.u0), 1e-9);
     const double vh = std::max(b.v1 - b.v0, 1e-9);
     // Lighting at the figure; cylinder-like shading across it; cloth texture.
@@ -355,10 +502,8 @@ cv::Mat CameraRenderer::render(const Pose2& robot, const std::vector<Billboard>&
       img.at<cv::Vec3b>(v, u) = cv::Vec3b(sat8(b.colour.b * s), sat8(b.colour.g * s), sat8(b.colour.r * s));
     });
   }
-  (void)people;
-  (void)styles;
-  return img;
 }
+
 
 CameraFrame encode_frame(const cv::Mat& bgr, double stamp_s, int quality) {
   CameraFrame f;
