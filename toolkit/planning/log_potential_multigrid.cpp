@@ -364,7 +364,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     // residual (Eisenstat and Walker's idea, in its simplest form). A loose
     // solve can give a wild step; such a step is undone and redone accurately.
     const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.1 * res, opts.newton_linear_rel, 0.1);
-    int its = mg.solve_step(rel, mg.cycle_index > 1 ? 60 : 300);
+    int its = mg.solve_step(rel, mg.cycle_index > 1 ? 25 : 300);
     if (!mg.converged && mg.cycle_index > 1) {
       mg.cycle_index = 1;
       its += mg.solve_step(rel, 300);
