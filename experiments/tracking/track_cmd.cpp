@@ -50,11 +50,13 @@ int run_track(const TrackCmd& c) {
     if (c.init.size() != 2) throw InputError("", "--init", "expects two numbers: x_m y_m");
     opt.init_base_m = Eigen::Vector2d(c.init[0], c.init[1]);
   }
-  const Log log = io::read_log(c.log);
+  // Frame by frame: a long log need not fit in memory.
+  const std::unique_ptr<LogSource> src = io::open_log(c.log);
   fs::create_directories(c.out);
   std::vector<std::size_t> figs = c.figure_frames;
-  if (figs.empty() && c.figures > 0 && log.scans.size() > 1)
-    for (int k = 1; k <= c.figures; ++k) figs.push_back(std::max<std::size_t>(1, log.scans.size() * k / std::size_t(c.figures + 1)));
+  const std::size_t n_scans = src->size();
+  if (figs.empty() && c.figures > 0 && n_scans > 1)
+    for (int k = 1; k <= c.figures; ++k) figs.push_back(std::max<std::size_t>(1, n_scans * k / std::size_t(c.figures + 1)));
 
   std::ofstream frames(fs::path(c.out) / "frames.csv"), points(fs::path(c.out) / "points.csv");
   if (!frames || !points) throw RuntimeError("cannot write into " + c.out);
@@ -62,7 +64,9 @@ int run_track(const TrackCmd& c) {
             "best_on_target,swapped\n";
   points << "frame,beam,angle_deg,x_m,y_m,L,H,C,V_L,V_H,V_C,V\n";
   std::vector<std::string> written;
-  auto cb = [&](std::size_t i, const tracking::FrameResult& fr, const track::FrameRecord& r, const tracking::Tracker& tr) {
+  auto cb = [&](const LaserScan& scan, const tracking::FrameResult& fr, const track::FrameRecord& r,
+                const tracking::Tracker& tr) {
+    const std::size_t i = r.index;
     frames << i << ',' << num(r.stamp_s) << ',' << num(r.estimate_m.x()) << ',' << num(r.estimate_m.y()) << ','
            << int(r.lost) << ',' << int(r.reacquired) << ',' << num(r.support) << ',' << r.points << ','
            << (r.has_truth ? num(r.truth_m.x()) : "") << ',' << (r.has_truth ? num(r.truth_m.y()) : "") << ','
@@ -76,18 +80,18 @@ int run_track(const TrackCmd& c) {
     std::optional<Eigen::Vector2d> truth;
     if (r.has_truth) {
       truth = r.truth_m;
-      const Eigen::Vector2d s = log.scans[i].mount.inverse() * r.truth_m;
+      const Eigen::Vector2d s = scan.mount.inverse() * r.truth_m;
       tdeg = -std::atan2(s.y(), s.x()) * 180 / M_PI;
     }
     const std::string a = (fs::path(c.out) / ("values_" + std::to_string(i) + ".png")).string();
     const std::string b = (fs::path(c.out) / ("particles_" + std::to_string(i) + ".png")).string();
     if (!cv::imwrite(a, track::plot_values(fr, opt.tracker.cues, tdeg)) ||
-        !cv::imwrite(b, track::plot_particles(log.scans[i], tr.filter().particles(), r.estimate_m, truth)))
+        !cv::imwrite(b, track::plot_particles(scan, tr.filter().particles(), r.estimate_m, truth)))
       throw RuntimeError("cannot write figures into " + c.out);
     written.push_back(a);
     written.push_back(b);
   };
-  const track::RunMetrics m = track::run_log(log, opt, nullptr, cb);
+  const track::RunMetrics m = track::run_source(*src, opt, nullptr, cb);
   nlohmann::json j = metrics_json(m);
   j["log"] = c.log;
   j["cues"] = opt.tracker.cues.name();

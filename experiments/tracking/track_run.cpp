@@ -37,11 +37,11 @@ bool target_in_field_of_view(const LaserScan& scan, const PersonState& target) {
   return a >= std::min(a0, a1) && a <= std::max(a0, a1) && p.norm() <= double(scan.range_max_m);
 }
 
-Eigen::Vector2d initial_target(const Log& log, const RunOptions& opt) {
-  if (!log.truth.empty() && log.truth[0].target) return {log.truth[0].target->x_m, log.truth[0].target->y_m};
+Eigen::Vector2d initial_target(const LaserScan& s, const TruthFrame* truth, const RunOptions& opt,
+                               const std::string& source) {
+  if (truth && truth->target) return {truth->target->x_m, truth->target->y_m};
   if (opt.init_base_m) return *opt.init_base_m;
-  if (log.scans.empty()) throw InputError(log.info.source_path, "scan", "log has no scans");
-  const LaserScan& s = log.scans[0];
+  if (s.size() == 0) throw InputError(source, "scan", "log has no scans");
   const auto pts = laser::representative_points(s, opt.tracker.laser);
   const laser::LegTemplateMatcher m(opt.tracker.laser, s.angle_increment_rad, std::max(1.0, double(s.range_max_m)));
   double best = -1e300;
@@ -56,51 +56,60 @@ Eigen::Vector2d initial_target(const Log& log, const RunOptions& opt) {
       pick = s.mount * p.xy_m;
     }
   }
-  if (!pick) throw InputError(log.info.source_path, "scan 0", "no person to start on (no truth, no --init, no leg-like point 0.5-4 m ahead)");
+  if (!pick) throw InputError(source, "scan 0", "no person to start on (no truth, no --init, no leg-like point 0.5-4 m ahead)");
   return *pick;
+}
+
+Eigen::Vector2d initial_target(const Log& log, const RunOptions& opt) {
+  if (log.scans.empty()) throw InputError(log.info.source_path, "scan", "log has no scans");
+  return initial_target(log.scans[0], log.truth.empty() ? nullptr : &log.truth[0], opt, log.info.source_path);
 }
 
 RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecord>* records, const FrameCallback& cb) {
   if (log.scans.size() < 2) throw InputError(log.info.source_path, "scan", "needs at least two scans");
+  const auto src = make_log_source(log);
+  return run_source(*src, opt, records, cb);
+}
+
+RunMetrics run_source(LogSource& src, const RunOptions& opt, std::vector<FrameRecord>* records, const FrameCallback& cb) {
+  const std::string& source = src.info().source_path;
+  if (src.size() < 2) throw InputError(source, "scan", "needs at least two scans");
   std::shared_ptr<tracking::RegionScorer> scorer;
   if (opt.tracker.cues.has(tracking::kH)) {
     if (!opt.model) throw InputError("", "tracking.cues", "the H (HOG) cue needs a classifier model (--model)");
     // Pyramid over the box heights of a person 0.8-10 m away (clipped to the frame).
     scorer = std::make_shared<tracking::HogRegionScorer>(opt.model, tracking::parse_hog_path(opt.tracker.hog_path), 40, 480);
   }
-  const bool images = log.camera.has_value() && !log.frames.empty();
-  tracking::Tracker tr(opt.tracker, images ? log.camera : std::nullopt, scorer);
+  const std::optional<CameraModel> camera = src.camera();
+  tracking::Tracker tr(opt.tracker, camera, scorer);
 
-  // Latest camera frame at or before each scan.
-  std::size_t next_frame = 0;
-  std::optional<std::size_t> cur_frame;
-  std::optional<std::size_t> decoded_index;
+  // The latest camera frame at or before each scan, decoded once.
+  std::optional<double> decoded_stamp;
   cv::Mat decoded;
-  auto image_for = [&](double stamp) -> const cv::Mat* {
-    if (!images) return nullptr;
-    while (next_frame < log.frames.size() && log.frames[next_frame].stamp_s <= stamp + 1e-9) cur_frame = next_frame++;
-    if (!cur_frame) return nullptr;
-    if (decoded_index != cur_frame) {
-      decoded = decode_frame(log.frames[*cur_frame], *cur_frame);
-      decoded_index = cur_frame;
+  auto image_for = [&](const LogFrame& f) -> const cv::Mat* {
+    if (!camera || !f.image) return nullptr;
+    if (decoded_stamp != f.image->stamp_s) {
+      decoded = decode_frame(*f.image, f.index);
+      decoded_stamp = f.image->stamp_s;
     }
     return &decoded;
   };
-  const bool odo = log.scan_odometry.size() == log.scans.size();
-  const bool truth = log.truth.size() == log.scans.size();
 
-  tr.start(log.scans[0], image_for(log.scans[0].stamp_s), initial_target(log, opt));
+  LogFrame prev, cur;
+  if (!src.next(prev)) throw InputError(source, "scan", "needs at least two scans");
+  tr.start(prev.scan, image_for(prev), initial_target(prev.scan, prev.truth ? &*prev.truth : nullptr, opt, source));
   RunMetrics m;
   std::vector<double> errors;
   int swap_run = 0;  // consecutive swapped frames (with truth in view)
   tracking::CueTimes sum;
-  for (std::size_t i = 1; i < log.scans.size(); ++i) {
-    const LaserScan& s = log.scans[i];
-    double dt = s.stamp_s - log.scans[i - 1].stamp_s;
+  for (; src.next(cur); std::swap(prev, cur)) {
+    const std::size_t i = cur.index;
+    const LaserScan& s = cur.scan;
+    double dt = s.stamp_s - prev.scan.stamp_s;
     if (!(dt > 0) || !std::isfinite(dt) || dt > 5.0) dt = 0.1;  // bad stamps: assume 10 Hz
     std::optional<Pose2> ego;
-    if (odo) ego = log.scan_odometry[i - 1].between(log.scan_odometry[i]);
-    const auto fr = tr.step(s, image_for(s.stamp_s), ego ? &*ego : nullptr, dt);
+    if (prev.odometry && cur.odometry) ego = prev.odometry->between(*cur.odometry);
+    const auto fr = tr.step(s, image_for(cur), ego ? &*ego : nullptr, dt);
     FrameRecord r;
     r.index = i;
     r.stamp_s = s.stamp_s;
@@ -110,8 +119,8 @@ RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecor
     r.reacquired = fr.reacquired;
     r.support = fr.support;
     r.points = fr.points.size();
-    if (truth && log.truth[i].target && target_in_field_of_view(s, *log.truth[i].target)) {
-      const auto& tf = log.truth[i];
+    if (cur.truth && cur.truth->target && target_in_field_of_view(s, *cur.truth->target)) {
+      const auto& tf = *cur.truth;
       r.has_truth = true;
       r.truth_m = {tf.target->x_m, tf.target->y_m};
       r.error_m = (fr.estimate_m - r.truth_m).norm();
@@ -137,7 +146,7 @@ RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecor
     sum.fusion_ms += fr.times.fusion_ms;
     sum.filter_ms += fr.times.filter_ms;
     ++m.frames;
-    if (cb) cb(i, fr, r, tr);
+    if (cb) cb(s, fr, r, tr);
     if (records) records->push_back(r);
   }
   m.truth_frames = errors.size();

@@ -51,6 +51,8 @@ struct RunMetrics {
 // Target at the first scan: the truth if the log has it, else opt.init_base_m,
 // else the best leg-template point 0.5-4 m ahead within +-35 deg.
 Eigen::Vector2d initial_target(const Log& log, const RunOptions& opt);
+Eigen::Vector2d initial_target(const LaserScan& first, const TruthFrame* truth, const RunOptions& opt,
+                               const std::string& source = "");
 // The image of a frame as BGR (decoding JPEG/PNG, converting rgb8/mono8);
 // InputError naming the frame when it cannot be decoded.
 cv::Mat decode_frame(const CameraFrame& f, std::size_t index);
@@ -61,10 +63,16 @@ cv::Mat decode_frame(const CameraFrame& f, std::size_t index);
 // every measure.
 bool target_in_field_of_view(const LaserScan& scan, const PersonState& target);
 
-using FrameCallback = std::function<void(std::size_t scan, const tracking::FrameResult&, const FrameRecord&,
+// Called after each tracked scan (FrameRecord::index is the scan's index).
+using FrameCallback = std::function<void(const LaserScan& scan, const tracking::FrameResult&, const FrameRecord&,
                                          const tracking::Tracker&)>;
 // Runs over every scan after the first (the first starts the tracker and
-// takes the colour model). Frames match scans by stamp (latest at or before).
+// takes the colour model). Frames match scans by stamp (latest at or before);
+// the robot's motion between scans comes from the odometry at each scan.
+// run_source walks the log frame by frame (io::open_log streams HDF5 logs,
+// so a long log need not fit in memory); run_log runs it on a loaded log.
+RunMetrics run_source(LogSource& src, const RunOptions& opt, std::vector<FrameRecord>* records = nullptr,
+                      const FrameCallback& cb = {});
 RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecord>* records = nullptr,
                    const FrameCallback& cb = {});
 

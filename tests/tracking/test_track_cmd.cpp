@@ -4,7 +4,9 @@
 #include <doctest/doctest.h>
 
 #include "experiments/tracking/synthetic_scene.hpp"
+#include "experiments/tracking/track_run.hpp"
 #include "io/log_hdf5.hpp"
+#include "io/log_reader.hpp"
 #include "test_support.hpp"
 
 using namespace tagalong;
@@ -54,4 +56,30 @@ TEST_CASE("tagalong track: frames, points, summary and figures of a synthetic lo
   CHECK(test::run_tagalong("track " + tmp.file("none.h5") + " --out " + out) == 2);
   std::ofstream(tmp.file("h.yaml")) << "tracking: {cues: L+H}\n";
   CHECK(test::run_tagalong("track " + tmp.file("walk.h5") + " --config " + tmp.file("h.yaml") + " --out " + out) == 2);
+}
+
+TEST_CASE("Tracking streamed from the HDF5 file equals tracking the loaded log; out-of-view truth is left out") {
+  test::TempDir tmp("track-stream");
+  Log log = synth::make_log(two_people(30));
+  // The target walks behind the scanner for the last 5 scans (as when the
+  // robot turns home): those frames have no tracking answer.
+  for (std::size_t k = 25; k < log.truth.size(); ++k)
+    if (log.truth[k].target) log.truth[k].target->x_m = -2.0;
+  io::write_log_hdf5(log, tmp.file("walk.h5"));
+  const track::RunOptions opt = track::load_run_options("", "");
+  std::vector<track::FrameRecord> a, b;
+  const track::RunMetrics ma = track::run_log(io::read_log_hdf5(tmp.file("walk.h5")), opt, &a);
+  const auto src = io::open_log(tmp.file("walk.h5"));
+  const track::RunMetrics mb = track::run_source(*src, opt, &b);
+  REQUIRE(a.size() == 29);
+  REQUIRE(b.size() == a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    CHECK(a[k].index == b[k].index);
+    CHECK(a[k].estimate_m.x() == b[k].estimate_m.x());
+    CHECK(a[k].estimate_m.y() == b[k].estimate_m.y());
+    CHECK(a[k].has_truth == (a[k].index < 25));
+  }
+  CHECK(ma.truth_frames == 24);  // scans 1..24
+  CHECK(mb.mean_error_m == ma.mean_error_m);
+  CHECK(ma.mean_error_m < 0.3);
 }
