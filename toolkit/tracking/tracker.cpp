@@ -108,9 +108,13 @@ void Tracker::evaluate(const LaserScan& scan, const Images& im, std::vector<Poin
     std::vector<std::size_t> which(pts.size(), SIZE_MAX);
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (const auto& r = regions[i]) {
-        // The person box at the classifier window's aspect, same centre and height.
-        const int w = std::max(1, int(std::lround(r->height * aspect)));
-        which[i] = set.add(snap_box(cv::Rect(r->x + r->width / 2 - w / 2, r->y, w, r->height), opt_.hog_snap, aspect));
+        // The classifier window about the person box's centre: the person's
+        // height times hog_box_scale (the margin the training crops have),
+        // at the window's aspect.
+        const int h = std::max(1, int(std::lround(r->height * opt_.hog_box_scale)));
+        const int w = std::max(1, int(std::lround(h * aspect)));
+        const cv::Rect box(r->x + r->width / 2 - w / 2, r->y + r->height / 2 - h / 2, w, h);
+        which[i] = set.add(snap_box(box, opt_.hog_snap, aspect));
       }
     const std::vector<double> h = hog_->score(*im.bgr, set.boxes);
     for (std::size_t i = 0; i < pts.size(); ++i)

@@ -11,7 +11,8 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   o.laser = laser::LaserOptions::from_yaml(root.child("laser"));
   const ConfigReader c = root.child("tracking");
   c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_samples", "lost_support_min",
-                "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path"});
+                "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path",
+                "hog_box_scale"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
@@ -25,6 +26,8 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   c.get("seed", o.seed);
   c.get("hog_snap", o.hog_snap);
   c.get("hog_path", o.hog_path);
+  c.get("hog_box_scale", o.hog_box_scale);
+  if (!(o.hog_box_scale >= 0.5 && o.hog_box_scale <= 3)) c.fail("hog_box_scale", "must be in [0.5, 3]");
   parse_hog_path(o.hog_path, c.file(), c.key_path("hog_path"));
   if (o.hog_snap < 0) c.fail("hog_snap", "must be >= 0");
   const ConfigReader p = c.child("person");

@@ -31,6 +31,11 @@ struct TrackerOptions {
   // snapped to a grid of 1/hog_snap of their height and scored once per frame,
   // for H and for C (0 = no snapping). Our choice, for speed.
   int hog_snap = 24;
+  // The HOG window spans the person's height times this, about the person
+  // box's centre: the Daimler crops (18x36) show the pedestrian over rows
+  // ~5.5-33 of 36 (mean gradient profile of set 1), i.e. with a margin of
+  // 36 / 27.5 = 1.3. 1.0 = the bare person box.
+  double hog_box_scale = 1.3;
   // How the HOG cue reads a box: "fast", "resize" (the reference) or
   // "pyramid"; see tracking/region_scorer.hpp.
   std::string hog_path = "fast";
