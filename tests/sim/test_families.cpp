@@ -4,7 +4,9 @@
 
 #include <doctest/doctest.h>
 
+#include "core/error.hpp"
 #include "experiments/sim/camera_render.hpp"
+#include "test_support.hpp"
 #include "experiments/sim/scenario.hpp"
 #include "experiments/sim/simulator.hpp"
 #include "experiments/sim/suite.hpp"
@@ -132,7 +134,7 @@ TEST_CASE("return way: the new obstacle is absent on the way out and seen on the
     const Pose2& rp = r.log.truth[k].robot_world;
     int on = 0;
     for (std::size_t i = 0; i < sc.size(); ++i) {
-      if (!sc.is_valid(i)) continue;
+      if (!sc.is_valid(i) || r.log.truth[k].beam_owner[i] >= 0) continue;  // not the target's legs
       const Eigen::Vector2d p = rp * (sc.mount * sc.point(i));
       on += o.signed_distance(p.x(), p.y()) < 0.05;
     }
@@ -141,6 +143,29 @@ TEST_CASE("return way: the new obstacle is absent on the way out and seen on the
   }
   CHECK(before == 0);
   CHECK(after > 50);
+  // The box stands on the outward trail: the trail passes within its footprint's reach.
+  double trail_gap = 1e9, back_gap = 1e9;
+  for (const auto& t : r.log.truth) {
+    const double d = o.signed_distance(t.robot_world.x_m, t.robot_world.y_m);
+    if (t.stamp_s < o.appear_s) trail_gap = std::min(trail_gap, d);
+    if (t.stamp_s > back_s) back_gap = std::min(back_gap, d);
+  }
+  const auto& at = r.log.info.attributes;
+  MESSAGE("planner: " << at.at("return_planner") << ", replanned at " << (at.count("return_replan_s") ? at.at("return_replan_s") : "-")
+                      << " s; outward trail " << trail_gap << " m from the box, way back " << back_gap << " m");
+  CHECK(trail_gap < 0.0);
+  // The way back is planned (Laplace potential), re-planned once the laser
+  // sees the box, and keeps the robot's radius clear of it; the robot gets home.
+  CHECK(at.at("return_planner") == "laplace");
+  REQUIRE(at.count("return_replan_s"));
+  const double replan_s = std::stod(at.at("return_replan_s"));
+  CHECK(replan_s > back_s);
+  CHECK(!at.at("return_path_0_m").empty());
+  CHECK(!at.at("return_path_1_m").empty());
+  CHECK(back_gap > 0.15);
+  REQUIRE(at.count("return_end_s"));
+  const Pose2& end = r.log.truth.back().robot_world;
+  CHECK(std::hypot(end.x_m - r.s.robot_start.x_m, end.y_m - r.s.robot_start.y_m) < 0.3);
 }
 
 TEST_CASE("the suite file loads every family and varies the draws") {
@@ -184,4 +209,36 @@ TEST_CASE("suite walkers steer around obstacles on their line instead of being d
   }
   CHECK(walkers > 20);   // about 1.5 per log are drawn
   CHECK(detoured > 5);   // most lines along a 2 m corridor meet a box in the middle
+}
+
+TEST_CASE("ETH replay: real hotel walkers share the hall with the target and meet the robot") {
+  const std::string data = REQUIRE_SHARED_DATA("trajectories");
+  Scenario s = load_scenario(family_file("eth_replay"));
+  SimOptions opt;
+  opt.camera = false;
+  opt.data_dir = data.substr(0, data.size() - std::string("/trajectories").size());
+  const Log log = simulate(s, s.seed, opt);
+  std::size_t with_walkers = 0, oncoming = 0, walker_beams = 0;
+  for (const auto& t : log.truth) {
+    with_walkers += !t.others.empty();
+    for (const auto& o : t.others) oncoming += o.vx_mps < -0.3 && o.x_m > 0;
+    for (auto b : t.beam_owner) walker_beams += b > 0;
+  }
+  CHECK(with_walkers > 0.5 * log.truth.size());
+  CHECK(oncoming > 20);       // the two pairs walk towards the robot
+  CHECK(walker_beams > 500);  // and the laser sees their legs
+}
+
+TEST_CASE("ETH replay without the data: a clear error naming the trajectory file") {
+  Scenario s = load_scenario(family_file("eth_replay"));
+  SimOptions opt;
+  opt.camera = false;
+  opt.data_dir = std::string(TAGALONG_BINARY_DIR) + "/no-such-data";
+  for (auto& p : s.people) p.trajectory.file = p.replay ? "absent/" + p.trajectory.file : p.trajectory.file;
+  try {
+    simulate(s, 1, opt);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.field()) == "people[1].trajectory.file");
+  }
 }
