@@ -5,18 +5,21 @@
 
 # --- vision: HOG and the boosted classifier (section 3.3) ---
 # The paper names HOG + Real AdaBoost trained on Daimler but gives no layout;
-# ours is the issue's OpenCV reference on the 18x36 crops: 6x6 blocks of 3x3
-# cells, stride 3, 9 unsigned bins, L2-Hys clip 0.2 -> 1,980 dimensions.
+# ours is the issue's OpenCV reference on the 18x36 crops (6x6 blocks of 3x3
+# cells, stride 3, L2-Hys clip 0.2) with 18 signed bins -> 3,960 dimensions.
+# Measured on Daimler T1 (boost as below, 500 weak): 9 unsigned bins 0.132,
+# 18 signed 0.104; block stride 2 (4,032 dims, unsigned) 0.133: the contrast
+# sign is what helps on these small grey crops, finer grids do not.
 hog:
   window: [18, 36]
   block: [6, 6]
   block_stride: [3, 3]
   cell: [3, 3]
-  bins: 9
+  bins: 18               # signed: 20 degrees per bin, as the unsigned 9
   l2hys_clip: 0.2
   win_sigma: -1          # <= 0: (block_w + block_h) / 8, as cv::HOGDescriptor
   gamma_correction: false
-  signed_gradient: false
+  signed_gradient: true  # 0..360 deg (T1 EER 0.132 -> 0.104, see above)
 # Real AdaBoost (Schapire & Singer) with domain-partitioning weak learners on
 # one HOG dimension each (Eq. 8). Not given by the paper: bins, eps, weights.
 boost:
@@ -24,6 +27,11 @@ boost:
   bins: 16             # B bins per dimension, equal width over the training range (T1 EER 0.147; 32: 0.151, 64: 0.162)
   eps: -1              # <= 0: 1 / number of training samples
   balanced_init: true  # initial weights: half the mass on each class
+  # Regularisation (ours; unregularised boosting reaches zero training error by
+  # round ~500 and T1 EER stays at 0.144-0.147 up to 2,000 rounds, 9 unsigned bins):
+  shrinkage: 0.5       # learning rate: outputs scaled by 0.5 (0.3 alone: T1 EER 0.147 -> 0.137 at 500)
+  smoothing: 0.3       # bin weights blended 30 % with their neighbours' (alone: 0.134 at 500; both: 0.132)
+  range_quantile: 0    # bin range from min / max (0.01 quantiles: 0.150 vs 0.147 at 500, no gain)
 
 # --- laser: representative points and leg templates (section 3.2) ---
 laser:

@@ -65,7 +65,7 @@ TrainReport run_training(const TrainRequest& req) {
   bo.threads = req.threads;
   auto boost_once = [&](const std::string& label) {
     auto tq = Clock::now();
-    const QuantisedFeatures q = quantise_features(f, bo.bins, req.threads);
+    const QuantisedFeatures q = quantise_features(f, bo.bins, req.threads, bo.range_quantile);
     const double qs = since(tq);
     tq = Clock::now();
     Progress prog(label, std::size_t(bo.weak));

@@ -29,8 +29,9 @@ FeatureMatrix hog_features(const std::vector<cv::Mat>& crops, const HogParams& h
   return f;
 }
 
-QuantisedFeatures quantise_features(const FeatureMatrix& f, int bins, int threads) {
+QuantisedFeatures quantise_features(const FeatureMatrix& f, int bins, int threads, double range_quantile) {
   if (bins < 2 || bins > 256) throw InputError("", "boost.bins", "must be in 2..256, got " + std::to_string(bins));
+  if (!(range_quantile >= 0 && range_quantile < 0.5)) throw InputError("", "boost.range_quantile", "must be in [0, 0.5)");
   if (f.rows == 0) throw InputError("", "samples", "no training samples");
   QuantisedFeatures q;
   q.samples = f.rows;
@@ -48,6 +49,26 @@ QuantisedFeatures quantise_features(const FeatureMatrix& f, int bins, int thread
       if (!std::isfinite(r[d])) throw InputError("", "features", "non-finite HOG value in sample " + std::to_string(i));
       mn[std::size_t(d)] = std::min(mn[std::size_t(d)], r[d]);
       mx[std::size_t(d)] = std::max(mx[std::size_t(d)], r[d]);
+    }
+  }
+  if (range_quantile > 0) {
+    // Quantiles by selection on each dimension's column (order statistics:
+    // independent of the thread count).
+    const std::size_t n = std::size_t(f.rows);
+    const std::size_t k_lo = std::size_t(range_quantile * double(n - 1)), k_hi = n - 1 - k_lo;
+#pragma omp parallel for schedule(static) num_threads(std::max(1, threads))
+    for (int d = 0; d < f.dims; ++d) {
+      std::vector<float> col(n);
+      for (std::size_t i = 0; i < n; ++i) col[i] = f.values[i * std::size_t(f.dims) + std::size_t(d)];
+      std::nth_element(col.begin(), col.begin() + long(k_lo), col.end());
+      const float a = col[k_lo];
+      std::nth_element(col.begin(), col.begin() + long(k_hi), col.end());
+      const float b = col[k_hi];
+      // Keep the full range where the quantiles collapse (a mostly constant dimension).
+      if (b > a) {
+        mn[std::size_t(d)] = a;
+        mx[std::size_t(d)] = b;
+      }
     }
   }
   for (int d = 0; d < f.dims; ++d) {

@@ -30,7 +30,10 @@ struct QuantisedFeatures {
 };
 
 // Bin edges per dimension: equal width between the training minimum and
-// maximum (a constant dimension gets one bin holding everything). bins in 2..256.
-QuantisedFeatures quantise_features(const FeatureMatrix& f, int bins, int threads);
+// maximum, or with range_quantile q > 0 between the q and 1-q quantiles (the
+// values beyond go to the end bins), so that a few outliers do not leave
+// most bins empty. A constant dimension gets one bin holding everything.
+// bins in 2..256.
+QuantisedFeatures quantise_features(const FeatureMatrix& f, int bins, int threads, double range_quantile = 0);
 
 }  // namespace tagalong

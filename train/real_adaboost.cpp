@@ -9,15 +9,21 @@
 namespace tagalong {
 
 BoostOptions BoostOptions::from_yaml(const ConfigReader& c) {
-  c.allow_only({"weak", "bins", "eps", "balanced_init"});
+  c.allow_only({"weak", "bins", "eps", "balanced_init", "shrinkage", "smoothing", "range_quantile"});
   BoostOptions o;
   c.get("weak", o.weak);
   c.get("bins", o.bins);
   c.get("eps", o.eps);
   c.get("balanced_init", o.balanced_init);
+  c.get("shrinkage", o.shrinkage);
+  c.get("smoothing", o.smoothing);
+  c.get("range_quantile", o.range_quantile);
   if (o.weak < 1) c.fail("weak", "must be at least 1");
   if (o.bins < 2 || o.bins > 256) c.fail("bins", "must be in 2..256");
   if (!std::isfinite(o.eps)) c.fail("eps", "must be finite");
+  if (!(o.shrinkage > 0 && o.shrinkage <= 1)) c.fail("shrinkage", "must be in (0, 1]");
+  if (!(o.smoothing >= 0 && o.smoothing < 1)) c.fail("smoothing", "must be in [0, 1)");
+  if (!(o.range_quantile >= 0 && o.range_quantile < 0.5)) c.fail("range_quantile", "must be in [0, 0.5)");
   return o;
 }
 
@@ -65,6 +71,35 @@ void bin_weights(const std::uint8_t* const* code, int ndims, const float* w, int
     for (int j = 0; j < 2 * B; ++j) out[g][j] = double(h[g][0][j]) + double(h[g][1][j]);
 }
 
+// Confidence of each bin, h_j = 1/2 ln((W+_j + eps) / (W-_j + eps)), from
+// the bin weights W (positives [0, B), negatives [B, 2B)), after smoothing:
+// each bin's weights blended with its neighbours' (an end bin counts its one
+// neighbour twice), so sparsely filled bins borrow support.
+void bin_confidences(const double* W, int B, double eps, double s, double* h) {
+  auto smoothed = [&](const double* Wc, int j) {
+    if (s <= 0 || B < 2) return Wc[j];
+    const double left = j > 0 ? Wc[j - 1] : Wc[j + 1], right = j + 1 < B ? Wc[j + 1] : Wc[j - 1];
+    return (1 - s) * Wc[j] + 0.5 * s * (left + right);
+  };
+  for (int j = 0; j < B; ++j) h[j] = 0.5 * std::log((smoothed(W, j) + eps) / (smoothed(W + B, j) + eps));
+}
+
+// Schapire-Singer Z of a dimension: 2 sum_j sqrt(W+_j W-_j) is the minimum
+// over all outputs; with smoothing the outputs are not the minimisers, so Z is
+// evaluated for the outputs actually used, sum_j W+_j e^-h_j + W-_j e^h_j
+// (else a dimension whose smoothed outputs do nothing could win every round).
+double learner_z(const double* W, int B, double eps, double s) {
+  double z = 0;
+  if (s <= 0) {
+    for (int j = 0; j < B; ++j) z += std::sqrt(W[j] * W[B + j]);
+    return 2 * z;
+  }
+  double h[256];
+  bin_confidences(W, B, eps, s, h);
+  for (int j = 0; j < B; ++j) z += W[j] * std::exp(-h[j]) + W[B + j] * std::exp(h[j]);
+  return z;
+}
+
 }  // namespace
 
 BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<std::int8_t>& labels,
@@ -75,6 +110,8 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
   if (int(labels.size()) != N) throw InputError("", "labels", "label count differs from the sample count");
   if (D != hog.descriptor_size()) throw InputError("", "hog", "features do not have the HOG descriptor size");
   if (opt.weak < 1) throw InputError("", "boost.weak", "must be at least 1");
+  if (!(opt.shrinkage > 0 && opt.shrinkage <= 1)) throw InputError("", "boost.shrinkage", "must be in (0, 1]");
+  if (!(opt.smoothing >= 0 && opt.smoothing < 1)) throw InputError("", "boost.smoothing", "must be in [0, 1)");
   // Positives first, both classes in their original order.
   std::vector<int> order(static_cast<std::size_t>(N));
   std::iota(order.begin(), order.end(), 0);
@@ -113,11 +150,7 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
         out[k] = W_all.data() + std::size_t(d0 + k) * 2 * B;
       }
       bin_weights(code, nd, w.data(), P, N, B, out);
-      for (int k = 0; k < nd; ++k) {
-        double s = 0;
-        for (int j = 0; j < B; ++j) s += std::sqrt(out[k][j] * out[k][B + j]);
-        z[std::size_t(d0 + k)] = 2 * s;
-      }
+      for (int k = 0; k < nd; ++k) z[std::size_t(d0 + k)] = learner_z(out[k], B, eps, opt.smoothing);
     }
     int best = 0;
     for (int d = 1; d < D; ++d)
@@ -129,7 +162,9 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
     m.lo.push_back(q.lo[std::size_t(best)]);
     m.inv_width.push_back(q.inv_width[std::size_t(best)]);
     std::vector<float> h(static_cast<std::size_t>(B));
-    for (int j = 0; j < B; ++j) h[std::size_t(j)] = float(0.5 * std::log((W[j] + eps) / (W[B + j] + eps)));
+    std::vector<double> conf(static_cast<std::size_t>(B));
+    bin_confidences(W, B, eps, opt.smoothing, conf.data());
+    for (int j = 0; j < B; ++j) h[std::size_t(j)] = float(opt.shrinkage * conf[std::size_t(j)]);
     m.outputs.insert(m.outputs.end(), h.begin(), h.end());
 
     // Reweight with the stored (float) outputs, exactly what inference uses.

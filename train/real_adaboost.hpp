@@ -22,9 +22,13 @@ struct BoostOptions {
   int bins = 16;       // B bins per dimension (our choice: 16 gave T1 EER 0.147 vs 0.151 for 32, 0.162 for 64)
   double eps = -1;     // <= 0: 1 / number of samples (Schapire & Singer's suggested order)
   bool balanced_init = true;  // initial weights give each class half the mass (our choice; S&S use uniform)
+  double shrinkage = 0.5;     // learning rate nu in (0, 1]: each weak learner's outputs are scaled by it (ours, T1-measured)
+  double smoothing = 0.3;     // s in [0, 1): bin weights blended with their neighbours' before h (ours, T1-measured);
+                              // Z is then the loss of those outputs, sum W+ e^-h + W- e^h
+  double range_quantile = 0;  // q in [0, 0.5): bin range of a dimension from its q and 1-q quantiles, not min / max
   int threads = 1;
 
-  // Section `boost`: weak, bins, eps, balanced_init.
+  // Section `boost`: weak, bins, eps, balanced_init, shrinkage, smoothing, range_quantile.
   static BoostOptions from_yaml(const ConfigReader& section);
 };
 

@@ -48,6 +48,8 @@ struct Timer {
   double thread_cpu() const { return thread_now() - t0; }
 };
 
+constexpr int kFigureWeak = 500;  // the training-time figure
+
 struct BenchOptions {
   std::string daimler, frames, config;
   int threads = 2, weak = -1, cv_boost_weak = 20;
@@ -105,11 +107,17 @@ int run_bench(const BenchOptions& o) {
   const FeatureMatrix f = hog_features(train.images, cfg.hog, bo.threads);
   const double hog_wall = t.wall(), hog_cpu = t.cpu();
   t = Timer();
-  const QuantisedFeatures q = quantise_features(f, bo.bins, bo.threads);
+  const QuantisedFeatures q = quantise_features(f, bo.bins, bo.threads, bo.range_quantile);
   const double quant_wall = t.wall(), quant_cpu = t.cpu();
+  // The figure is the time for 500 weak learners; a config may train
+  // more (the EER is printed for both), so the clock is read at round 500.
+  const int fig_weak = std::min(kFigureWeak, bo.weak);
+  double boost_wall = 0, boost_cpu = 0;
   t = Timer();
-  BoostResult br = train_real_adaboost(q, train.labels, cfg.hog, bo);
-  const double boost_wall = t.wall(), boost_cpu = t.cpu();
+  BoostResult br = train_real_adaboost(q, train.labels, cfg.hog, bo, [&](int r) {
+    if (r + 1 == fig_weak) boost_wall = t.wall(), boost_cpu = t.cpu();
+  });
+  const double boost_all_wall = t.wall();
   say("boosted " + std::to_string(bo.weak) + " weak learners");
 
   // One plain pass over the quantised matrix (one thread): the floor a
@@ -129,9 +137,12 @@ int run_bench(const BenchOptions& o) {
 
   const LabelledCrops test = load_daimler(dir, {"T1"}, dopt);
   const FeatureMatrix tf = hog_features(test.images, cfg.hog, bo.threads);
-  std::vector<double> s(static_cast<std::size_t>(tf.rows));
-  for (int i = 0; i < tf.rows; ++i) s[std::size_t(i)] = br.model.score(tf.row(i));
-  const BinaryMetrics ours = binary_metrics(s, test.labels);
+  std::vector<double> s(static_cast<std::size_t>(tf.rows)), s_fig(s.size());
+  for (int i = 0; i < tf.rows; ++i) {
+    s[std::size_t(i)] = br.model.score(tf.row(i));
+    s_fig[std::size_t(i)] = br.model.score(tf.row(i), fig_weak);
+  }
+  const BinaryMetrics ours = binary_metrics(s, test.labels), ours_fig = binary_metrics(s_fig, test.labels);
 
   say("training cv::ml::Boost REAL with " + std::to_string(o.cv_boost_weak) + " stumps");
   t = Timer();
@@ -201,9 +212,10 @@ int run_bench(const BenchOptions& o) {
   j["scan_checksum"] = checksum;
 
   const double ours_train_wall = hog_wall + quant_wall + boost_wall, ours_train_cpu = hog_cpu + quant_cpu + boost_cpu;
-  const double per_weak_wall = boost_wall / bo.weak, per_weak_cpu = boost_cpu / bo.weak;
+  const double per_weak_wall = boost_wall / fig_weak, per_weak_cpu = boost_cpu / fig_weak;
   const double cvb_per_wall = cvb_wall / o.cv_boost_weak, cvb_per_cpu = cvb_cpu / o.cv_boost_weak;
-  j["train"] = {{"samples", train.labels.size()}, {"weak", bo.weak}, {"bins", bo.bins},
+  j["train"] = {{"samples", train.labels.size()}, {"weak", fig_weak}, {"config_weak", bo.weak}, {"bins", bo.bins},
+                {"descriptor_size", cfg.hog.descriptor_size()}, {"boost_all_weak_wall_s", boost_all_wall},
                 {"load_wall_s", load_wall}, {"load_cpu_s", load_cpu},
                 {"hog_wall_s", hog_wall}, {"hog_cpu_s", hog_cpu}, {"quantise_wall_s", quant_wall}, {"quantise_cpu_s", quant_cpu},
                 {"boost_wall_s", boost_wall}, {"boost_cpu_s", boost_cpu},
@@ -215,7 +227,8 @@ int run_bench(const BenchOptions& o) {
                            {"speedup_wall", cvb_per_wall / per_weak_wall}, {"speedup_cpu", cvb_per_cpu / per_weak_cpu},
                            {"round_cpu_1thread_s", round_cpu_1thread}, {"plain_pass_cpu_s", pass_cpu},
                            {"round_over_pass", round_cpu_1thread / pass_cpu}};
-  j["test_T1"] = {{"real_adaboost", ours.to_json()}, {"cv_boost_real", cvb_m.to_json()}};
+  j["test_T1"] = {{"real_adaboost", ours.to_json()}, {"real_adaboost_" + std::to_string(fig_weak), ours_fig.to_json()},
+                  {"cv_boost_real", cvb_m.to_json()}};
   if (o.svm) {
     j["test_T1"]["linear_svm"] = svm_m.to_json();
     j["linear_svm_train"] = {{"wall_s", svm_wall}, {"cpu_s", svm_cpu}};
@@ -233,8 +246,10 @@ int run_bench(const BenchOptions& o) {
   std::printf("data: %s%s, train sets 1,2,3 (%zu crops), test T1 (%zu), %d threads; machine shared: CPU s beside wall s\n\n",
               dir.c_str(), synthetic ? " (synthetic)" : "", train.labels.size(), test.labels.size(), bo.threads);
   std::printf("%-44s %12s %12s\n", "figure", "ours", "baseline");
-  std::printf("%-44s %6.2f wall %10s\n", ("train " + std::to_string(bo.weak) + " weak incl. HOG, s (target < 30)").c_str(),
+  std::printf("%-44s %6.2f wall %10s\n", ("train " + std::to_string(fig_weak) + " weak incl. HOG, s (target < 30)").c_str(),
               ours_train_wall, "");
+  if (bo.weak != fig_weak)
+    std::printf("%-44s %6.2f wall\n", ("  boosting all " + std::to_string(bo.weak) + " weak (config), s").c_str(), boost_all_wall);
   std::printf("%-44s %6.2f cpu\n", "  same, CPU s (all threads)", ours_train_cpu);
   std::printf("%-44s %6.2f wall\n", "  load crops (imread), s", load_wall);
   std::printf("%-44s %12.5f %12.5f  (cv::ml::Boost REAL, %d stumps) -> %.0fx\n", "time per weak learner, wall s", per_weak_wall,
@@ -242,7 +257,10 @@ int run_bench(const BenchOptions& o) {
   std::printf("%-44s %12.5f %12.5f  -> %.0fx\n", "time per weak learner, CPU s", per_weak_cpu, cvb_per_cpu, cvb_per_cpu / per_weak_cpu);
   std::printf("%-44s %12.5f %12.5f  (one plain pass over the codes) -> %.1fx\n", "one round on one thread, CPU s",
               round_cpu_1thread, pass_cpu, round_cpu_1thread / pass_cpu);
-  std::printf("%-44s %12.4f %12s  (linear SVM%s)\n", "T1 EER (aim < 0.10)", ours.eer,
+  if (bo.weak != fig_weak)
+    std::printf("%-44s %12.4f %12s\n", ("T1 EER at " + std::to_string(fig_weak) + " weak").c_str(), ours_fig.eer,
+                o.svm ? cv::format("%.4f", svm_m.eer).c_str() : "-");
+  std::printf("%-44s %12.4f %12s  (linear SVM%s)\n", ("T1 EER, " + std::to_string(bo.weak) + " weak (aim < 0.10)").c_str(), ours.eer,
               o.svm ? cv::format("%.4f", svm_m.eer).c_str() : "-", o.svm ? cv::format(", %.1f s wall", svm_wall).c_str() : " skipped");
   std::printf("%-44s %12.4f %12.4f  (cv::ml::Boost REAL, %d stumps)\n", "T1 EER vs cv::ml::Boost", ours.eer, cvb_m.eer, o.cv_boost_weak);
   std::printf("%-44s %12.4f %12s\n", "T1 DR at 1% / 5% FPR", ours.dr_at_fpr_001, cv::format("%.4f", ours.dr_at_fpr_005).c_str());

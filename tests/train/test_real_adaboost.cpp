@@ -46,6 +46,8 @@ TEST_CASE("one Real AdaBoost round matches hand-computed bin weights, Z and outp
   o.weak = 1;
   o.bins = 2;
   o.eps = 1e-3;
+  o.shrinkage = 1;  // the plain Schapire-Singer round (the defaults regularise)
+  o.smoothing = 0;
   const BoostResult r = train_real_adaboost(q, y, toy_hog(2), o);
   REQUIRE(r.model.weak_count() == 1);
   CHECK(r.model.feature[0] == 0);
@@ -67,6 +69,8 @@ TEST_CASE("the second round uses the reweighted samples") {
   o.weak = 2;
   o.bins = 2;
   o.eps = 1e-9;
+  o.shrinkage = 1;
+  o.smoothing = 0;
   const BoostResult r = train_real_adaboost(q, y, toy_hog(3), o);
   // Round 1: dimension 2 has W+ = (3/8, 1/8), W- = (0, 4/8): Z = 2 sqrt(1/8 * 4/8) = 0.5 < 0.866.
   CHECK(r.model.feature[0] == 2);
@@ -81,6 +85,60 @@ TEST_CASE("the second round uses the reweighted samples") {
   CHECK(r.model.outputs[2 * 1 + 1] == doctest::Approx(0.5 * std::log(2.0)).epsilon(1e-3));
   CHECK(r.rounds[0].train_error == doctest::Approx(1.0 / 8));
   CHECK(r.rounds[1].train_error == doctest::Approx(1.0 / 8));
+}
+
+TEST_CASE("shrinkage scales the outputs; smoothing blends each bin's weights with its neighbours'") {
+  // 3 bins, one dimension. Balanced weights: positives 1/6 each (3), negatives 1/6 each (3).
+  // Codes: pos 0,0,1  neg 1,2,2  ->  W+ = (2/6, 1/6, 0), W- = (0, 1/6, 2/6).
+  const std::vector<std::int8_t> y = {1, 1, 1, -1, -1, -1};
+  const QuantisedFeatures q = toy_codes({{0, 0, 1, 1, 2, 2}}, 3);
+  BoostOptions o;
+  o.weak = 1;
+  o.bins = 3;
+  o.eps = 1e-2;
+  o.shrinkage = 0.25;
+  o.smoothing = 0;
+  const BoostResult a = train_real_adaboost(q, y, toy_hog(1), o);
+  CHECK(a.model.outputs[0] == doctest::Approx(0.25 * 0.5 * std::log((2.0 / 6 + 1e-2) / 1e-2)).epsilon(1e-6));
+  CHECK(a.model.outputs[1] == doctest::Approx(0.0).epsilon(1e-6));
+  // Smoothing s = 0.5: W'_j = 0.5 W_j + 0.25 (W_{j-1} + W_{j+1}), an end bin
+  // counting its one neighbour twice: W+' = (2/6 * .5 + 1/6 * .5, 2/6 * .25 + 1/6 * .5, 1/6 * .5)
+  //   = (3/12, 2/12, 1/12), W-' mirrored = (1/12, 2/12, 3/12). Z is then the loss of
+  // these outputs on the raw weights: sum_j W+_j e^-h_j + W-_j e^h_j = 2/6 + 4/6 e^-h_0.
+  o.shrinkage = 1;
+  o.smoothing = 0.5;
+  const BoostResult b = train_real_adaboost(q, y, toy_hog(1), o);
+  CHECK(b.model.outputs[0] == doctest::Approx(0.5 * std::log((3.0 / 12 + 1e-2) / (1.0 / 12 + 1e-2))).epsilon(1e-6));
+  CHECK(b.model.outputs[1] == doctest::Approx(0.0).epsilon(1e-6));
+  CHECK(b.model.outputs[2] == doctest::Approx(0.5 * std::log((1.0 / 12 + 1e-2) / (3.0 / 12 + 1e-2))).epsilon(1e-6));
+  const double h0 = 0.5 * std::log((3.0 / 12 + 1e-2) / (1.0 / 12 + 1e-2));
+  CHECK(b.rounds[0].z == doctest::Approx(2.0 / 6 + 4.0 / 6 * std::exp(-h0)).epsilon(1e-6));
+  o.smoothing = 1.0;
+  CHECK_THROWS_AS(train_real_adaboost(q, y, toy_hog(1), o), InputError);
+  o.smoothing = 0;
+  o.shrinkage = 0;
+  CHECK_THROWS_AS(train_real_adaboost(q, y, toy_hog(1), o), InputError);
+}
+
+TEST_CASE("range_quantile takes the bin range from quantiles, so an outlier does not stretch the bins") {
+  // One dimension, values 0..99 plus an outlier 1000. Min/max: width 1000/10
+  // per bin, so 0..99 all fall in bin 0. With q = 0.01 (k = 1 of 101 sorted
+  // values from each end): range [1, 99], width 9.8, the outlier in the last bin.
+  FeatureMatrix f;
+  f.dims = 1;
+  for (int i = 0; i < 100; ++i) f.values.push_back(float(i));
+  f.values.push_back(1000.f);
+  f.rows = int(f.values.size());
+  const QuantisedFeatures plain = quantise_features(f, 10, 1);
+  CHECK(plain.lo[0] == 0.f);
+  CHECK(plain.dim(0)[99] == 0);
+  const QuantisedFeatures robust = quantise_features(f, 10, 2, 0.01);
+  CHECK(robust.lo[0] == 1.f);
+  CHECK(robust.inv_width[0] == doctest::Approx(10.0 / 98.0));
+  CHECK(robust.dim(0)[0] == 0);    // below the range: first bin
+  CHECK(robust.dim(0)[60] == 6);   // (60 - 1) / 9.8 = 6.02
+  CHECK(robust.dim(0)[100] == 9);  // the outlier: last bin
+  CHECK_THROWS_AS(quantise_features(f, 10, 1, 0.5), InputError);
 }
 
 TEST_CASE("a separable toy set reaches zero training error") {
@@ -159,6 +217,11 @@ TEST_CASE("boost section of configs/paper.yaml equals the defaults; bad values a
   CHECK(o.bins == d.bins);
   CHECK(o.eps == d.eps);
   CHECK(o.balanced_init == d.balanced_init);
+  CHECK(o.shrinkage == d.shrinkage);
+  CHECK(o.smoothing == d.smoothing);
+  CHECK(o.range_quantile == d.range_quantile);
+  CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{shrinkage: 0}"), "x.yaml", "boost")), InputError);
+  CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{smoothing: 1}"), "x.yaml", "boost")), InputError);
   CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{bins: 1}"), "x.yaml", "boost")), InputError);
   CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{weka: 3}"), "x.yaml", "boost")), InputError);
 }

@@ -132,7 +132,7 @@ TEST_CASE("load_model refuses truncated files, wrong versions, bad arrays and ot
     other.bins = 8;
     other.cell = {6, 6};
     const std::string msg = message([&] { load_model(dir.file("m.h5"), &other); });
-    CHECK(msg.find("bins 9 vs 8") != std::string::npos);
+    CHECK(msg.find("bins 18 vs 8") != std::string::npos);
     CHECK(msg.find("cell 3x3 vs 6x6") != std::string::npos);
   }
   SUBCASE("inconsistent arrays are refused on save and load") {

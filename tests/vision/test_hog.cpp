@@ -54,9 +54,9 @@ Diff compare(const std::vector<float>& a, const std::vector<float>& b, double to
 
 }  // namespace
 
-TEST_CASE("HogParams defaults are the Daimler 18x36 layout with 1,980 dimensions") {
+TEST_CASE("HogParams defaults are the Daimler 18x36 layout with 3,960 dimensions") {
   HogParams p;
-  CHECK(p.descriptor_size() == 1980);
+  CHECK(p.descriptor_size() == 5 * 11 * 4 * 18);
   CHECK(p.descriptor_size() == int(opencv_hog(p).getDescriptorSize()));
   HogParams q = p;
   q.block_stride = {4, 4};
@@ -66,7 +66,7 @@ TEST_CASE("HogParams defaults are the Daimler 18x36 layout with 1,980 dimensions
   CHECK_THROWS_AS(q.validate(), InputError);
   q = p;
   q.bins = 8;
-  CHECK(p.difference(q).find("bins 9 vs 8") != std::string::npos);
+  CHECK(p.difference(q).find("bins 18 vs 8") != std::string::npos);
 }
 
 // Tolerance: our gradients are OpenCV's (same differences, cartToPolar),
@@ -112,15 +112,16 @@ TEST_CASE("Precomputed HogLevel windows equal cv::HOGDescriptor at the same loca
   std::vector<cv::Point> locs = {{0, 0}, {3, 0}, {51, 27}, {102, 54}, {30, 9}};
   std::vector<float> ref;
   opencv_hog(p).compute(img, ref, cv::Size(3, 3), cv::Size(0, 0), locs);
-  REQUIRE(ref.size() == locs.size() * 1980);
+  const std::size_t D = std::size_t(p.descriptor_size());
+  REQUIRE(ref.size() == locs.size() * D);
   for (std::size_t i = 0; i < locs.size(); ++i) {
     CAPTURE(i);
     const auto ours = level.descriptor(locs[i].x / 3, locs[i].y / 3);
-    const std::vector<float> r(ref.begin() + long(i * 1980), ref.begin() + long((i + 1) * 1980));
+    const std::vector<float> r(ref.begin() + long(i * D), ref.begin() + long((i + 1) * D));
     CHECK(compare(ours, r, 1e-4).max_abs < 1e-4);
     // dimension_offset reads the same values straight from the level.
     const float* base = level.blocks_data() + level.window_base(locs[i].x / 3, locs[i].y / 3);
-    for (int d : {0, 35, 36, 400, 1979}) CHECK(base[level.dimension_offset(d)] == ours[std::size_t(d)]);
+    for (int d : {0, 35, 72, 400, 1979, int(D) - 1}) CHECK(base[level.dimension_offset(d)] == ours[std::size_t(d)]);
   }
   CHECK_FALSE(level.window_fits(n.width, 0));
   CHECK_THROWS_AS(level.descriptor(n.width, 0), InputError);

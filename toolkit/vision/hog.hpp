@@ -27,18 +27,22 @@
 namespace tagalong {
 
 struct HogParams {
-  // Daimler 18x36 setup of the issue's OpenCV reference: 6x6 blocks of 2x2
-  // cells of 3x3 px, block stride 3 px, 9 unsigned bins -> 5 x 11 blocks x 36
-  // = 1,980 dimensions. The paper does not give its HOG layout; this is ours.
+  // Daimler 18x36 setup: the issue's OpenCV reference layout (6x6 blocks of
+  // 2x2 cells of 3x3 px, block stride 3 px) with 18 signed orientation bins
+  // -> 5 x 11 blocks x 72 = 3,960 dimensions. The paper does not give its HOG
+  // layout; this is ours: on Daimler T1, signed 18 bins took our boosted EER
+  // from 0.132 (9 unsigned bins) to 0.104 at 500 weak learners, where finer
+  // strides or cells did not help (issue-2 note, table).
   cv::Size window{18, 36};
   cv::Size block{6, 6};
   cv::Size block_stride{3, 3};
   cv::Size cell{3, 3};
-  int bins = 9;
+  int bins = 18;
   double l2hys_clip = 0.2;       // Dalal-Triggs / OpenCV default
   double win_sigma = -1;         // <= 0: (block_w + block_h) / 8, as OpenCV
   bool gamma_correction = false; // sqrt of intensities before gradients
-  bool signed_gradient = false;  // 0..180 deg (Dalal-Triggs' choice for people)
+  bool signed_gradient = true;   // 0..360 deg (Dalal-Triggs chose 0..180 for INRIA; on the grey
+                                 // Daimler crops the contrast sign of the body outline helps)
 
   // Reads section `hog` (keys: window, block, block_stride, cell as [w, h];
   // bins, l2hys_clip, win_sigma, gamma_correction, signed_gradient);
