@@ -34,7 +34,11 @@ struct PersonSpec {
   double height_m = 1.7;
   double body_radius_m = 0.2;  // footprint used to check paths against walls
   Clothes clothes;
-  std::string appearance = "procedural";  // or "inria": a real crop's clothes where the data is present
+  // "procedural" (clothes colours), "inria" (a person cut out of a real INRIA
+  // crop where ../shared/data/inria/pos is present; procedural otherwise, with
+  // a message) or "like_target" (a look-alike: the target's own appearance).
+  std::string appearance = "procedural";
+  std::string inria_crop;  // file name in inria/pos; "" = drawn from the seed
   std::vector<Waypoint> waypoints;
   double start_s = 0;
   bool leave_at_end = false;
@@ -58,6 +62,9 @@ struct CameraSpec {
   int width_px = 640, height_px = 480;
   double hfov_rad = 70.0 * M_PI / 180.0;  // paper: about 70 deg
   double x_m = 0.05, y_m = 0.0, z_m = 0.8, yaw_rad = 0.0;  // 800 mm above the floor (paper)
+  // Tilt (pitch down positive, roll about the optical axis): the paper gives
+  // none; level by default.
+  double pitch_rad = 0.0, roll_rad = 0.0;
   double rate_hz = 10.0;
   int jpeg_quality = 85;
   double lighting_variation = 0.25;  // share of brightness that varies along the corridor
