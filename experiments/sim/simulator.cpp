@@ -8,6 +8,8 @@
 #include "core/rng.hpp"
 #include "experiments/sim/appearance.hpp"
 #include "experiments/sim/camera_render.hpp"
+#include "experiments/sim/crowd.hpp"
+#include "experiments/sim/return_planner.hpp"
 #include "experiments/sim/laser_sim.hpp"
 #include "experiments/sim/robot_motion.hpp"
 #include "experiments/sim/trajectory_file.hpp"
@@ -156,6 +158,9 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
   const PersonMotion& target = w.people[0];
   enum class Phase { Follow, Return, Home } phase = Phase::Follow;
   std::vector<PersonPose> poses(w.people.size());
+  AvoidanceOptions avoid;
+  avoid.enabled = s.avoid_collisions;
+  Crowd crowd(w.people, w.world, avoid);
   std::vector<std::int16_t> owner;
 
   std::optional<CameraRenderer> renderer;
@@ -173,6 +178,7 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
     log.camera = camera_model(s.camera);
     renderer.emplace(w.world, caster, *log.camera, s.camera.lighting_variation, derive_seed(seed, 3));
   }
+  std::optional<ReturnPlanner> planner;
   double next_frame_s = 0;
   cv::Mat frame_bgr;  // reused for every frame
 
@@ -183,13 +189,25 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
     if (k > 0) {
       for (int j = 1; j <= substeps; ++j) {
         const double tau = t - dt_scan + j * dt;
+        crowd.step(tau, dt, robot.pose().translation());
         if (phase == Phase::Follow) {
-          const PersonPose tp = target.at(tau);
+          const PersonPose tp = crowd.pose(0, tau);
           robot.step_follow(tp.exists ? &tp.pos_m : nullptr, dt);
           if (s.return_home && tau > target.end_s() + s.return_wait_s && std::abs(robot.v_mps()) < 0.02) {
             phase = Phase::Return;
             robot.begin_return();
             at["return_start_s"] = std::to_string(tau);
+            if (s.return_planner == "laplace") {
+              // Plan home on the map known now; pure pursuit on the trail if that fails.
+              // The known map: walls and the obstacles there from the start
+              // (what the outward way showed); later ones are found by the laser.
+              planner.emplace(w.world, 0.0, robot.home());
+              const auto path = planner->plan(robot.pose().translation());
+              at["return_planner"] = path.empty() ? "laplace failed (" + planner->message + "), trail" : "laplace";
+              if (!path.empty()) robot.set_return_path(path), at["return_path_0_m"] = path_text(path);
+            } else {
+              at["return_planner"] = "trail";
+            }
           }
         } else if (phase == Phase::Return) {
           if (robot.step_return(dt)) {
@@ -201,9 +219,19 @@ Log simulate(const Scenario& s, std::uint64_t seed, const SimOptions& opt) {
         }
       }
     }
-    for (std::size_t i = 0; i < w.people.size(); ++i) poses[i] = w.people[i].at(t);
+    for (std::size_t i = 0; i < w.people.size(); ++i) poses[i] = crowd.pose(i, t);
     const Pose2 rp = robot.pose();
     log.scans.push_back(simulate_scan(scene, s.laser, rp, poses, t, laser_rng, owner));
+    if (phase == Phase::Return && planner) {
+      std::vector<Eigen::Vector2d> path;
+      if (planner->sees_new_obstacle(log.scans.back(), rp, t, path)) {
+        // A new obstacle in laser range: written into the map, re-planned from here.
+        robot.set_return_path(path);
+        const int n = planner->plans - 1;
+        at["return_path_" + std::to_string(n) + "_m"] = path_text(path);
+        at["return_replan_s"] += (at["return_replan_s"].empty() ? "" : ";") + std::to_string(t);
+      }
+    }
 
     OdometrySample od;
     od.stamp_s = t;
