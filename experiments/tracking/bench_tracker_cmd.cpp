@@ -106,6 +106,12 @@ int run_bench(const BenchCmd& c) {
               << ", one core; target 1 ms. CPU ms of the tracking thread per frame (wall ms beside, load-dependent)\n"
               << "| run | total CPU ms | wall ms | points | L | H | C | fusion | filter |\n|---|---|---|---|---|---|---|---|---|\n";
     j["frame"] = json::array();
+    // One untimed pass first: OpenCV's and the allocator's first-use set-up
+    // (hundreds of ms, once per process) would otherwise land on the first row.
+    {
+      double ignored = 0;
+      time_frames(log, runs.front().second, ignored);
+    }
     for (const auto& [name, opt] : runs) {
       double wall = 0;
       const auto t = time_frames(log, opt, wall);
