@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -174,7 +175,7 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
     js["goal_threshold_m"] = 0.5 * res;
     js["time_limit_s"] = s.time_limit_s;
     js["objective"] = "path length";
-    js["simplification"] = "OMPL's default simplifier (Benchmark request simplify = true)";
+    js["simplification"] = "OMPL's PathSimplifier::simplify on the sampling planners' paths, bounded by time_limit_s";
     for (const ob::PlannerPtr& pl : std::vector<ob::PlannerPtr>{rrt, rrtc, rrts, irrts, prms, bits}) {
       std::map<std::string, std::string> params;
       pl->params().getParams(params);
@@ -197,6 +198,15 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
       if (lpath.empty()) r.failure = "no solution";
     } else if (pdef && pdef->hasExactSolution()) {
       const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+      if (path) {
+        // Bounded by the run's time limit: the Benchmark's own simplify step
+        // is simplifyMax, unbounded, and took minutes on a long maze path.
+        const auto t0 = std::chrono::steady_clock::now();
+        og::PathSimplifier(si).simplify(*path, s.time_limit_s);
+        props["simplification time REAL"] =
+            std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        props["simplified solution length REAL"] = std::to_string(path->length());
+      }
       if (path)
         for (std::size_t k = 0; k < path->getStateCount(); ++k) {
           const auto* v = path->getState(k)->as<ob::RealVectorStateSpace::StateType>();
@@ -225,7 +235,8 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
     }
     runs[r.planner] = r;
   });
-  ot::Benchmark::Request req(s.time_limit_s, 4096.0, 1, 0.05, false, false, true);
+  // simplify = false: see the post-run event, which simplifies with a bound.
+  ot::Benchmark::Request req(s.time_limit_s, 4096.0, 1, 0.05, false, false, false);
   bench.benchmark(req);
   bench.saveResultsToFile(log_path.c_str());
 
