@@ -9,7 +9,8 @@
 namespace tagalong {
 
 BoostOptions BoostOptions::from_yaml(const ConfigReader& c) {
-  c.allow_only({"weak", "bins", "eps", "balanced_init", "shrinkage", "smoothing", "range_quantile"});
+  c.allow_only({"weak", "bins", "eps", "balanced_init", "shrinkage", "smoothing", "range_quantile", "weak_kind",
+                "joint_bins", "joint_candidates"});
   BoostOptions o;
   c.get("weak", o.weak);
   c.get("bins", o.bins);
@@ -18,6 +19,16 @@ BoostOptions BoostOptions::from_yaml(const ConfigReader& c) {
   c.get("shrinkage", o.shrinkage);
   c.get("smoothing", o.smoothing);
   c.get("range_quantile", o.range_quantile);
+  std::string kind = weak_kind_name(o.weak_kind);
+  c.get("weak_kind", kind);
+  if (kind == "joint") o.weak_kind = WeakKind::joint;
+  else if (kind == "single") o.weak_kind = WeakKind::single;
+  else c.fail("weak_kind", "must be single or joint, got '" + kind + "'");
+  c.get("joint_bins", o.joint_bins);
+  c.get("joint_candidates", o.joint_candidates);
+  if (o.weak_kind == WeakKind::joint && (o.joint_bins < 2 || o.joint_bins > std::min(o.bins, 16)))
+    c.fail("joint_bins", "must be in 2..min(bins, 16)");
+  if (o.joint_candidates < 0) c.fail("joint_candidates", "must be 0 (all) or positive");
   if (o.weak < 1) c.fail("weak", "must be at least 1");
   if (o.bins < 2 || o.bins > 256) c.fail("bins", "must be in 2..256");
   if (!std::isfinite(o.eps)) c.fail("eps", "must be finite");
@@ -38,30 +49,32 @@ namespace {
 // codes and the weights, never on the group it is in.
 constexpr int kGroup = 4;
 
-void bin_weights(const std::uint8_t* const* code, int ndims, const float* w, int n_pos, int n, int B, double* const* out) {
+// `cell(g, i)`: the bin of sample i for dimension g of the group (single
+// learners: its code; joint: the joint cell with the round's first dimension).
+template <class Cell>
+void bin_weights(const Cell& cell, int ndims, const float* w, int n_pos, int n, int B, double* const* out) {
   alignas(64) float h[kGroup][2][2 * 256];
   for (int g = 0; g < ndims; ++g)
     for (auto& row : h[g]) std::fill(row, row + 2 * B, 0.f);
   auto run = [&](int begin, int end, int off) {
     if (ndims == kGroup) {
-      const std::uint8_t *c0 = code[0], *c1 = code[1], *c2 = code[2], *c3 = code[3];
       int i = begin;
       for (; i + 2 <= end; i += 2) {
         const float w0 = w[i], w1 = w[i + 1];
-        h[0][0][off + c0[i]] += w0;
-        h[1][0][off + c1[i]] += w0;
-        h[2][0][off + c2[i]] += w0;
-        h[3][0][off + c3[i]] += w0;
-        h[0][1][off + c0[i + 1]] += w1;
-        h[1][1][off + c1[i + 1]] += w1;
-        h[2][1][off + c2[i + 1]] += w1;
-        h[3][1][off + c3[i + 1]] += w1;
+        h[0][0][off + cell(0, i)] += w0;
+        h[1][0][off + cell(1, i)] += w0;
+        h[2][0][off + cell(2, i)] += w0;
+        h[3][0][off + cell(3, i)] += w0;
+        h[0][1][off + cell(0, i + 1)] += w1;
+        h[1][1][off + cell(1, i + 1)] += w1;
+        h[2][1][off + cell(2, i + 1)] += w1;
+        h[3][1][off + cell(3, i + 1)] += w1;
       }
       for (; i < end; ++i)
-        for (int g = 0; g < kGroup; ++g) h[g][i & 1][off + code[g][i]] += w[i];
+        for (int g = 0; g < kGroup; ++g) h[g][i & 1][off + cell(g, i)] += w[i];
     } else {
       for (int i = begin; i < end; ++i)
-        for (int g = 0; g < ndims; ++g) h[g][i & 1][off + code[g][i]] += w[i];
+        for (int g = 0; g < ndims; ++g) h[g][i & 1][off + cell(g, i)] += w[i];
     }
   };
   // Parity by absolute index keeps each partial sum's order fixed.
@@ -71,32 +84,52 @@ void bin_weights(const std::uint8_t* const* code, int ndims, const float* w, int
     for (int j = 0; j < 2 * B; ++j) out[g][j] = double(h[g][0][j]) + double(h[g][1][j]);
 }
 
-// Confidence of each bin, h_j = 1/2 ln((W+_j + eps) / (W-_j + eps)), from
-// the bin weights W (positives [0, B), negatives [B, 2B)), after smoothing:
-// each bin's weights blended with its neighbours' (an end bin counts its one
-// neighbour twice), so sparsely filled bins borrow support.
-void bin_confidences(const double* W, int B, double eps, double s, double* h) {
-  auto smoothed = [&](const double* Wc, int j) {
-    if (s <= 0 || B < 2) return Wc[j];
-    const double left = j > 0 ? Wc[j - 1] : Wc[j + 1], right = j + 1 < B ? Wc[j + 1] : Wc[j - 1];
-    return (1 - s) * Wc[j] + 0.5 * s * (left + right);
-  };
-  for (int j = 0; j < B; ++j) h[j] = 0.5 * std::log((smoothed(W, j) + eps) / (smoothed(W + B, j) + eps));
+// One bin's weight blended with its neighbours' (an end bin counts its one
+// neighbour twice), so sparsely filled bins borrow support; `stride` steps
+// between neighbours.
+double smoothed(const double* Wc, int j, int B, int stride, double s) {
+  if (s <= 0 || B < 2) return Wc[std::size_t(j) * stride];
+  const int l = j > 0 ? j - 1 : j + 1, r = j + 1 < B ? j + 1 : j - 1;
+  return (1 - s) * Wc[std::size_t(j) * stride] + 0.5 * s * (Wc[std::size_t(l) * stride] + Wc[std::size_t(r) * stride]);
 }
 
-// Schapire-Singer Z of a dimension: 2 sum_j sqrt(W+_j W-_j) is the minimum
-// over all outputs; with smoothing the outputs are not the minimisers, so Z is
-// evaluated for the outputs actually used, sum_j W+_j e^-h_j + W-_j e^h_j
-// (else a dimension whose smoothed outputs do nothing could win every round).
-double learner_z(const double* W, int B, double eps, double s) {
+// Confidence of each bin, h_j = 1/2 ln((W+_j + eps) / (W-_j + eps)), from
+// the bin weights W (positives [0, B), negatives [B, 2B)), after smoothing.
+void bin_confidences(const double* W, int B, double eps, double s, double* h) {
+  for (int j = 0; j < B; ++j)
+    h[j] = 0.5 * std::log((smoothed(W, j, B, 1, s) + eps) / (smoothed(W + B, j, B, 1, s) + eps));
+}
+
+// The same for a J x J joint domain (cell a * J + b; positives [0, J*J),
+// negatives [J*J, 2 J*J)): the 1-D smoothing along b, then along a.
+void joint_confidences(const double* W, int J, double eps, double s, double* h) {
+  const int C = J * J;
+  double S[2][256], T[256];
+  for (int c = 0; c < 2; ++c) {
+    const double* Wc = W + std::size_t(c) * C;
+    for (int a = 0; a < J; ++a)
+      for (int b = 0; b < J; ++b) T[a * J + b] = smoothed(Wc + a * J, b, J, 1, s);
+    for (int a = 0; a < J; ++a)
+      for (int b = 0; b < J; ++b) S[c][a * J + b] = smoothed(T + b, a, J, J, s);
+  }
+  for (int k = 0; k < C; ++k) h[k] = 0.5 * std::log((S[0][k] + eps) / (S[1][k] + eps));
+}
+
+// Schapire-Singer Z of a learner with C cells: 2 sum_j sqrt(W+_j W-_j) is the
+// minimum over all outputs; with smoothing the outputs are not the
+// minimisers, so Z is evaluated for the outputs actually used,
+// sum_j W+_j e^-h_j + W-_j e^h_j (else a dimension whose smoothed outputs do
+// nothing could win every round). `J` > 0: a J x J joint learner (C = J*J).
+double learner_z(const double* W, int C, double eps, double s, int J = 0) {
   double z = 0;
   if (s <= 0) {
-    for (int j = 0; j < B; ++j) z += std::sqrt(W[j] * W[B + j]);
+    for (int j = 0; j < C; ++j) z += std::sqrt(W[j] * W[C + j]);
     return 2 * z;
   }
   double h[256];
-  bin_confidences(W, B, eps, s, h);
-  for (int j = 0; j < B; ++j) z += W[j] * std::exp(-h[j]) + W[B + j] * std::exp(h[j]);
+  if (J > 0) joint_confidences(W, J, eps, s, h);
+  else bin_confidences(W, C, eps, s, h);
+  for (int j = 0; j < C; ++j) z += W[j] * std::exp(-h[j]) + W[C + j] * std::exp(h[j]);
   return z;
 }
 
@@ -134,13 +167,28 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
   std::vector<double> z(static_cast<std::size_t>(D));
   std::vector<double> W_all(std::size_t(D) * 2 * B);  // this round's bin weights of every dimension
 
+  const bool joint = opt.weak_kind == WeakKind::joint;
+  const int J = joint ? opt.joint_bins : 0, C = joint ? J * J : B;  // cells per learner
+  if (joint && (J < 2 || J > std::min(B, 16))) throw InputError("", "boost.joint_bins", "must be in 2..min(bins, 16)");
+  if (opt.joint_candidates < 0) throw InputError("", "boost.joint_candidates", "must be 0 (all) or positive");
+  // Coarse joint code of a B-bin code: the same map as BoostedModel::weak_output.
+  std::uint8_t coarse[256] = {};
+  for (int c = 0; c < B; ++c) coarse[c] = std::uint8_t(joint ? c * J / B : c);
+  std::vector<std::uint8_t> row(joint ? std::size_t(N) : 0);  // a * J of the round's first dimension
+  std::vector<int> partners;
+  std::vector<double> z2(joint ? std::size_t(D) : 0), W2_all(joint ? std::size_t(D) * 2 * C : 0);
+  const int threads = std::max(1, opt.threads);
+
   BoostResult res;
   BoostedModel& m = res.model;
   m.hog = hog;
+  m.kind = opt.weak_kind;
   m.bins = B;
+  m.joint_bins = J;
+  std::vector<std::uint8_t> cell(static_cast<std::size_t>(N));  // each sample's cell of the chosen learner
   for (int t = 0; t < opt.weak; ++t) {
     const int groups = (D + kGroup - 1) / kGroup;
-#pragma omp parallel for schedule(static) num_threads(std::max(1, opt.threads))
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (int g = 0; g < groups; ++g) {
       const int d0 = g * kGroup, nd = std::min(kGroup, D - d0);
       const std::uint8_t* code[kGroup];
@@ -149,34 +197,80 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
         code[k] = codes.data() + std::size_t(d0 + k) * N;
         out[k] = W_all.data() + std::size_t(d0 + k) * 2 * B;
       }
-      bin_weights(code, nd, w.data(), P, N, B, out);
+      bin_weights([&](int k, int i) { return code[k][i]; }, nd, w.data(), P, N, B, out);
       for (int k = 0; k < nd; ++k) z[std::size_t(d0 + k)] = learner_z(out[k], B, eps, opt.smoothing);
     }
     int best = 0;
     for (int d = 1; d < D; ++d)
       if (z[std::size_t(d)] < z[std::size_t(best)]) best = d;  // strict: ties keep the lowest index
-
-    const double* W = W_all.data() + std::size_t(best) * 2 * B;
     const std::uint8_t* code = codes.data() + std::size_t(best) * N;
+    BoostRound round{best, -1, z[std::size_t(best)], z[std::size_t(best)], 0};
     m.feature.push_back(best);
     m.lo.push_back(q.lo[std::size_t(best)]);
     m.inv_width.push_back(q.inv_width[std::size_t(best)]);
-    std::vector<float> h(static_cast<std::size_t>(B));
-    std::vector<double> conf(static_cast<std::size_t>(B));
-    bin_confidences(W, B, eps, opt.smoothing, conf.data());
-    for (int j = 0; j < B; ++j) h[std::size_t(j)] = float(opt.shrinkage * conf[std::size_t(j)]);
+    std::vector<double> conf(static_cast<std::size_t>(C));
+    if (!joint) {
+      bin_confidences(W_all.data() + std::size_t(best) * 2 * B, B, eps, opt.smoothing, conf.data());
+      std::copy(code, code + N, cell.begin());
+    } else {
+      // Second pass: the best partner of `best` (candidates in dimension
+      // order, so ties keep the lowest index).
+      partners.clear();
+      if (opt.joint_candidates == 0 || opt.joint_candidates >= D - 1) {
+        for (int d = 0; d < D; ++d)
+          if (d != best) partners.push_back(d);
+      } else {
+        std::vector<int> by_z(static_cast<std::size_t>(D));
+        std::iota(by_z.begin(), by_z.end(), 0);
+        auto less = [&](int a, int b) { return z[std::size_t(a)] < z[std::size_t(b)] || (z[std::size_t(a)] == z[std::size_t(b)] && a < b); };
+        std::partial_sort(by_z.begin(), by_z.begin() + opt.joint_candidates + 1, by_z.end(), less);
+        for (int k = 0; k <= opt.joint_candidates; ++k)
+          if (by_z[std::size_t(k)] != best && int(partners.size()) < opt.joint_candidates) partners.push_back(by_z[std::size_t(k)]);
+        std::sort(partners.begin(), partners.end());
+      }
+      for (int i = 0; i < N; ++i) row[std::size_t(i)] = std::uint8_t(coarse[code[i]] * J);
+      const int pn = int(partners.size()), pgroups = (pn + kGroup - 1) / kGroup;
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (int g = 0; g < pgroups; ++g) {
+        const int k0 = g * kGroup, nd = std::min(kGroup, pn - k0);
+        const std::uint8_t* code2[kGroup];
+        double* out[kGroup];
+        for (int k = 0; k < nd; ++k) {
+          const int d = partners[std::size_t(k0 + k)];
+          code2[k] = codes.data() + std::size_t(d) * N;
+          out[k] = W2_all.data() + std::size_t(d) * 2 * C;
+        }
+        const std::uint8_t* r = row.data();
+        bin_weights([&](int k, int i) { return r[i] + coarse[code2[k][i]]; }, nd, w.data(), P, N, C, out);
+        for (int k = 0; k < nd; ++k)
+          z2[std::size_t(partners[std::size_t(k0 + k)])] = learner_z(out[k], C, eps, opt.smoothing, J);
+      }
+      int best2 = partners.front();
+      for (int d : partners)
+        if (z2[std::size_t(d)] < z2[std::size_t(best2)]) best2 = d;
+      joint_confidences(W2_all.data() + std::size_t(best2) * 2 * C, J, eps, opt.smoothing, conf.data());
+      const std::uint8_t* code2 = codes.data() + std::size_t(best2) * N;
+      for (int i = 0; i < N; ++i) cell[std::size_t(i)] = std::uint8_t(row[std::size_t(i)] + coarse[code2[i]]);
+      m.feature2.push_back(best2);
+      m.lo2.push_back(q.lo[std::size_t(best2)]);
+      m.inv_width2.push_back(q.inv_width[std::size_t(best2)]);
+      round.feature2 = best2;
+      round.z = z2[std::size_t(best2)];
+    }
+    std::vector<float> h(static_cast<std::size_t>(C));
+    for (int j = 0; j < C; ++j) h[std::size_t(j)] = float(opt.shrinkage * conf[std::size_t(j)]);
     m.outputs.insert(m.outputs.end(), h.begin(), h.end());
 
     // Reweight with the stored (float) outputs, exactly what inference uses.
-    std::vector<float> up(static_cast<std::size_t>(B)), down(static_cast<std::size_t>(B));
-    for (int j = 0; j < B; ++j) {
+    std::vector<float> up(static_cast<std::size_t>(C)), down(static_cast<std::size_t>(C));
+    for (int j = 0; j < C; ++j) {
       up[std::size_t(j)] = float(std::exp(-double(h[std::size_t(j)])));
       down[std::size_t(j)] = float(std::exp(double(h[std::size_t(j)])));
     }
     double sum = 0;
     std::size_t wrong = 0;
     for (int i = 0; i < N; ++i) {
-      const int j = code[i];
+      const int j = cell[std::size_t(i)];
       const bool pos = i < P;
       w[std::size_t(i)] *= pos ? up[std::size_t(j)] : down[std::size_t(j)];
       sum += w[std::size_t(i)];
@@ -186,7 +280,8 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
     if (!(sum > 0) || !std::isfinite(sum)) throw RuntimeError("boosting weights degenerated at round " + std::to_string(t));
     const float inv = float(1.0 / sum);
     for (float& v : w) v *= inv;
-    res.rounds.push_back({best, z[std::size_t(best)], double(wrong) / N});
+    round.train_error = double(wrong) / N;
+    res.rounds.push_back(round);
     if (on_round) on_round(t);
   }
   m.training_samples = N;

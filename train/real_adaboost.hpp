@@ -5,6 +5,12 @@
 //   and negatives whose code in d is j; Z_d = 2 sum_j sqrt(W+_j W-_j);
 //   pick the d with the smallest Z (ties: lowest d), h_j = 1/2 ln((W+_j + eps)
 //   / (W-_j + eps)); w_i *= exp(-y_i h(x_i)), renormalise.
+// Joint weak learners (weak_kind joint; Mita et al. ICCV 2005): after the
+// single-dimension search above picks d1, a second pass over the candidate
+// partners d2 (all dimensions, or the joint_candidates with the smallest
+// single Z of this round) builds the J x J joint histograms of (d1, d2), each
+// code coarsened to J bins; the pair with the smallest joint Z is the round's
+// learner, one output per joint cell by the same (smoothed) formula.
 // Every sum runs in a fixed order inside one thread, so the model is the same
 // for any thread count.
 #include <cstdint>
@@ -26,15 +32,21 @@ struct BoostOptions {
   double smoothing = 0.3;     // s in [0, 1): bin weights blended with their neighbours' before h (ours, T1-measured);
                               // Z is then the loss of those outputs, sum W+ e^-h + W- e^h
   double range_quantile = 0;  // q in [0, 0.5): bin range of a dimension from its q and 1-q quantiles, not min / max
+  WeakKind weak_kind = WeakKind::single;  // single | joint (pairs of dimensions)
+  int joint_bins = 8;         // J: bins per dimension of a joint learner's J x J domain, 2..min(bins, 16)
+  int joint_candidates = 0;   // partners searched per round: 0 = all dimensions, K = the K best single ones
   int threads = 1;
 
-  // Section `boost`: weak, bins, eps, balanced_init, shrinkage, smoothing, range_quantile.
+  // Section `boost`: weak, bins, eps, balanced_init, shrinkage, smoothing, range_quantile,
+  // weak_kind, joint_bins, joint_candidates.
   static BoostOptions from_yaml(const ConfigReader& section);
 };
 
 struct BoostRound {
   int feature = -1;
-  double z = 0;            // Schapire-Singer Z of the chosen learner
+  int feature2 = -1;       // joint learners: the partner dimension
+  double z = 0;            // Schapire-Singer Z of the chosen learner (joint: of the pair)
+  double z_single = 0;     // joint learners: Z of the first dimension alone
   double train_error = 0;  // of H after this round, threshold 0
 };
 

@@ -87,6 +87,105 @@ TEST_CASE("the second round uses the reweighted samples") {
   CHECK(r.rounds[1].train_error == doctest::Approx(1.0 / 8));
 }
 
+TEST_CASE("a joint weak learner round matches hand-computed joint bin weights, Z and outputs") {
+  // B = 4 bins coarsened to J = 2 (codes 0, 1 -> 0; 2, 3 -> 1); the toys use
+  // codes 0 and 3 only. 4 positives, 4 negatives, weights 1/8 each.
+  //   dim 0 (a): pos 0,0,0,1  neg 0,0,1,1   single Z = 2 (sqrt(3/8 2/8) + sqrt(1/8 2/8)) = 0.9659
+  //   dim 1 (b): pos 0,0,0,1  neg 1,1,0,0   single Z = 0.9659 (tie: dim 0 is first)
+  //   dim 2 (c): pos 0,0,1,1  neg 0,0,1,1   single Z = 1
+  // Joint (a, b): pos cells (0,0) x3, (1,1); neg (0,1) x2, (1,0) x2: separable, Z = 0.
+  // Joint (a, c): pos (0,0) x2, (0,1), (1,1); neg (0,0) x2, (1,1) x2:
+  //   Z = 2 (sqrt(2/8 2/8) + sqrt(1/8 2/8)) = 0.854. So the partner is dim 1.
+  const std::vector<std::int8_t> y = {1, 1, 1, 1, -1, -1, -1, -1};
+  auto c = [](std::vector<int> v) {
+    for (int& x : v) x *= 3;
+    return v;
+  };
+  const QuantisedFeatures q = toy_codes({c({0, 0, 0, 1, 0, 0, 1, 1}), c({0, 0, 0, 1, 1, 1, 0, 0}),
+                                         c({0, 0, 1, 1, 0, 0, 1, 1})}, 4);
+  BoostOptions o;
+  o.weak = 1;
+  o.bins = 4;
+  o.eps = 1e-3;
+  o.shrinkage = 1;
+  o.smoothing = 0;
+  o.weak_kind = WeakKind::joint;
+  o.joint_bins = 2;
+  const BoostResult r = train_real_adaboost(q, y, toy_hog(3), o);
+  REQUIRE(r.model.weak_count() == 1);
+  REQUIRE(r.model.joint());
+  CHECK(r.model.cells() == 4);
+  CHECK(r.model.feature[0] == 0);
+  CHECK(r.model.feature2[0] == 1);
+  CHECK(r.rounds[0].z_single == doctest::Approx(0.25 * (std::sqrt(6.0) + std::sqrt(2.0))).epsilon(1e-6));
+  CHECK(r.rounds[0].z == doctest::Approx(0.0));
+  // Outputs per cell a * 2 + b: (0,0) 3/8 vs 0, (0,1) 0 vs 2/8, (1,0) 0 vs 2/8, (1,1) 1/8 vs 0.
+  const double e = 1e-3;
+  CHECK(r.model.outputs[0] == doctest::Approx(0.5 * std::log((3.0 / 8 + e) / e)).epsilon(1e-6));
+  CHECK(r.model.outputs[1] == doctest::Approx(0.5 * std::log(e / (2.0 / 8 + e))).epsilon(1e-6));
+  CHECK(r.model.outputs[2] == doctest::Approx(0.5 * std::log(e / (2.0 / 8 + e))).epsilon(1e-6));
+  CHECK(r.model.outputs[3] == doctest::Approx(0.5 * std::log((1.0 / 8 + e) / e)).epsilon(1e-6));
+  CHECK(r.rounds[0].train_error == 0.0);
+  // Inference reads the same cells from descriptor values (bin = floor(v)).
+  std::vector<float> x = {3.5f, 0.2f, 0.f};  // cell (1, 0)
+  CHECK(r.model.score(x.data()) == doctest::Approx(r.model.outputs[2]));
+  x = {1.9f, 2.1f, 0.f};  // codes 1, 2 -> cell (0, 1)
+  CHECK(r.model.score(x.data()) == doctest::Approx(r.model.outputs[1]));
+
+  // Joint smoothing s = 0.2, separable: along b, then along a, each as the
+  // 1-D rule (J = 2: W' = 0.8 W + 0.2 W_other). Dims 0 and 1 only.
+  //   T+ = (0.3, 0.075; 0.025, 0.1)   S+ = (0.245, 0.08; 0.08, 0.095)
+  //   T- = (0.05, 0.2; 0.2, 0.05)     S- = (0.08, 0.17; 0.17, 0.08)
+  const QuantisedFeatures q2 = toy_codes({c({0, 0, 0, 1, 0, 0, 1, 1}), c({0, 0, 0, 1, 1, 1, 0, 0})}, 4);
+  o.smoothing = 0.2;
+  o.eps = 1e-2;
+  const BoostResult s = train_real_adaboost(q2, y, toy_hog(2), o);
+  const double Sp[4] = {0.245, 0.08, 0.08, 0.095}, Sn[4] = {0.08, 0.17, 0.17, 0.08};
+  const double Wp[4] = {3.0 / 8, 0, 0, 1.0 / 8}, Wn[4] = {0, 2.0 / 8, 2.0 / 8, 0};
+  double z = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double h = 0.5 * std::log((Sp[k] + 1e-2) / (Sn[k] + 1e-2));
+    CHECK(s.model.outputs[std::size_t(k)] == doctest::Approx(h).epsilon(1e-5));
+    z += Wp[k] * std::exp(-h) + Wn[k] * std::exp(h);
+  }
+  CHECK(s.rounds[0].z == doctest::Approx(z).epsilon(1e-6));
+
+  // joint_bins must fit the quantiser's bins.
+  o.joint_bins = 5;
+  CHECK_THROWS_AS(train_real_adaboost(q2, y, toy_hog(2), o), InputError);
+}
+
+TEST_CASE("joint_candidates limits the partner search to the best single dimensions") {
+  // 2 bins, J = 2, weights 1/8.
+  //   dim 0 (a): pos 0,0,0,1  neg 0,1,1,1  single Z = 4 sqrt(3)/8 = 0.866 (first)
+  //   dim 1 (b): pos 0,0,1,1  neg 1,0,0,1  single Z = 1 (useless alone)
+  //   dim 2 (c): pos 0,0,0,1  neg 0,0,1,1  single Z = 2 (sqrt(6) + sqrt(2)) / 8 = 0.966
+  // Joint (a, b): pos (0,0) x2, (0,1), (1,1); neg (0,1), (1,0) x2, (1,1): Z = 2 (1/8 + 1/8) = 0.5.
+  // Joint (a, c): pos (0,0) x3, (1,1); neg (0,0), (1,0), (1,1) x2: Z = 2 (sqrt(3) + sqrt(2)) / 8 = 0.787.
+  // All partners: dim 1; only the best single one (joint_candidates 1): dim 2.
+  const std::vector<std::int8_t> y = {1, 1, 1, 1, -1, -1, -1, -1};
+  const QuantisedFeatures q =
+      toy_codes({{0, 0, 0, 1, 0, 1, 1, 1}, {0, 0, 1, 1, 1, 0, 0, 1}, {0, 0, 0, 1, 0, 0, 1, 1}}, 2);
+  BoostOptions o;
+  o.weak = 1;
+  o.bins = 2;
+  o.joint_bins = 2;
+  o.eps = 1e-3;
+  o.shrinkage = 1;
+  o.smoothing = 0;
+  o.weak_kind = WeakKind::joint;
+  const BoostResult all = train_real_adaboost(q, y, toy_hog(3), o);
+  CHECK(all.model.feature[0] == 0);
+  CHECK(all.rounds[0].z_single == doctest::Approx(std::sqrt(3.0) / 2).epsilon(1e-6));
+  CHECK(all.model.feature2[0] == 1);
+  CHECK(all.rounds[0].z == doctest::Approx(0.5).epsilon(1e-6));
+  o.joint_candidates = 1;
+  const BoostResult one = train_real_adaboost(q, y, toy_hog(3), o);
+  CHECK(one.model.feature[0] == 0);
+  CHECK(one.model.feature2[0] == 2);
+  CHECK(one.rounds[0].z == doctest::Approx(2 * (std::sqrt(3.0) + std::sqrt(2.0)) / 8).epsilon(1e-6));
+}
+
 TEST_CASE("shrinkage scales the outputs; smoothing blends each bin's weights with its neighbours'") {
   // 3 bins, one dimension. Balanced weights: positives 1/6 each (3), negatives 1/6 each (3).
   // Codes: pos 0,0,1  neg 1,2,2  ->  W+ = (2/6, 1/6, 0), W- = (0, 1/6, 2/6).
@@ -196,6 +295,20 @@ TEST_CASE("identical models from 1 and 2 threads") {
   CHECK(a.model.feature == b.model.feature);
   CHECK(a.model.outputs == b.model.outputs);  // bit-identical
   CHECK(a.rounds.back().train_error < 0.4);
+  // Joint learners, all partners and the best 10.
+  o.weak_kind = WeakKind::joint;
+  o.joint_bins = 8;
+  for (int cand : {0, 10}) {
+    o.joint_candidates = cand;
+    o.threads = 1;
+    const BoostResult ja = train_real_adaboost(q, y, toy_hog(D), o);
+    o.threads = 2;
+    const BoostResult jb = train_real_adaboost(q, y, toy_hog(D), o);
+    CHECK(ja.model.feature == jb.model.feature);
+    CHECK(ja.model.feature2 == jb.model.feature2);
+    CHECK(ja.model.outputs == jb.model.outputs);
+    CHECK(ja.rounds.back().train_error < 0.4);
+  }
 }
 
 TEST_CASE("training refuses empty, one-class and mismatched input") {

@@ -29,6 +29,23 @@ BoostedModel hand_model() {
   return m;
 }
 
+// Two joint learners, 4 quantiser bins coarsened to 2: cell (a, b) = (code
+// of the first dimension * 2 / 4, code of the second * 2 / 4).
+BoostedModel hand_joint_model() {
+  BoostedModel m = hand_model();
+  m.kind = WeakKind::joint;
+  m.joint_bins = 2;
+  m.feature = {0, 1979};
+  m.lo = {0.f, 0.f};
+  m.inv_width = {10.f, 10.f};
+  m.feature2 = {7, 0};
+  m.lo2 = {0.f, 0.1f};
+  m.inv_width2 = {10.f, 20.f};
+  m.outputs = {-1, -0.5f, 0.5f, 1,  //
+               2, 1, 0, -1};
+  return m;
+}
+
 cv::Mat noise_image(cv::Size s, unsigned seed) {
   cv::Mat img(s, CV_8UC1);
   cv::RNG rng(seed);
@@ -56,6 +73,26 @@ TEST_CASE("score sums the per-bin outputs of the weak learners (Eq. 8)") {
   d[1979] = 0.f;   // bin 0 -> 2
   CHECK(m.score(d.data()) == doctest::Approx(3.0));
   CHECK(m.score(d.data(), 1) == doctest::Approx(1.0));
+}
+
+TEST_CASE("joint weak learners read the cell of their two dimensions") {
+  const BoostedModel m = hand_joint_model();
+  std::vector<float> d(3960, 0.f);
+  d[0] = 0.31f;   // learner 0: code 3 -> a = 1
+  d[7] = 0.12f;   //            code 1 -> b = 0: cell 2 -> 0.5
+  d[1979] = 0.f;  // learner 1: a = 0; second dim 0: (0.31 - 0.1) * 20 = 4.2 -> code 3 -> b = 1: cell 1 -> 1
+  CHECK(m.score(d.data()) == doctest::Approx(1.5));
+  CHECK(m.score(d.data(), 1) == doctest::Approx(0.5));
+  // The precomputed-level paths agree with the descriptor path.
+  const cv::Mat img = noise_image({90, 72}, 6);
+  HogLevel level(img, m.hog);
+  const auto all = m.score_all_windows(level);
+  const cv::Size n = level.window_positions();
+  for (auto [gx, gy] : std::vector<std::pair<int, int>>{{0, 0}, {4, 2}, {n.width - 1, n.height - 1}}) {
+    const auto desc = level.descriptor(gx, gy);
+    CHECK(m.score_window(level, gx, gy) == doctest::Approx(m.score(desc.data())));
+    CHECK(all[std::size_t(gy * n.width + gx)] == doctest::Approx(m.score(desc.data())));
+  }
 }
 
 TEST_CASE("score_window on a precomputed level equals score of the computed descriptor") {
@@ -92,6 +129,18 @@ TEST_CASE("model save/load round trip keeps every field") {
   CHECK(r.training_digest == "abc");
   CHECK(r.training_samples == 7);
   CHECK(r.metrics == m.metrics);
+  CHECK(r.kind == WeakKind::single);
+
+  const BoostedModel j = hand_joint_model();
+  save_model(j, dir.file("j.h5"));
+  const BoostedModel rj = load_model(dir.file("j.h5"), &j.hog);
+  CHECK(rj.kind == WeakKind::joint);
+  CHECK(rj.joint_bins == 2);
+  CHECK(rj.feature == j.feature);
+  CHECK(rj.feature2 == j.feature2);
+  CHECK(rj.lo2 == j.lo2);
+  CHECK(rj.inv_width2 == j.inv_width2);
+  CHECK(rj.outputs == j.outputs);
 }
 
 TEST_CASE("load_model refuses truncated files, wrong versions, bad arrays and other HOG parameters") {
@@ -145,5 +194,14 @@ TEST_CASE("load_model refuses truncated files, wrong versions, bad arrays and ot
     b = hand_model();
     b.outputs[0] = INFINITY;
     CHECK_THROWS_AS(save_model(b, dir.file("b.h5")), InputError);
+    BoostedModel j = hand_joint_model();
+    j.feature2.pop_back();
+    CHECK(message([&] { save_model(j, dir.file("b.h5")); }).find("weak/feature2") != std::string::npos);
+    j = hand_joint_model();
+    j.joint_bins = 3;  // 9 cells per learner, 4 stored
+    CHECK(message([&] { save_model(j, dir.file("b.h5")); }).find("weak/outputs") != std::string::npos);
+    j = hand_joint_model();
+    j.joint_bins = 8;  // more than the quantiser's 4 bins
+    CHECK(message([&] { save_model(j, dir.file("b.h5")); }).find("weak/joint_bins") != std::string::npos);
   }
 }

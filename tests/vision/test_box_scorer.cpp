@@ -67,6 +67,32 @@ TEST_CASE("BoxScorer reads only the model's blocks and scores a window exactly a
   }
 }
 
+TEST_CASE("BoxScorer scores joint weak learners exactly as the full descriptor") {
+  auto m = random_model(6, 0);
+  m->kind = WeakKind::joint;
+  m->joint_bins = 8;
+  cv::RNG rng(11);
+  const int dims = m->hog.descriptor_size();
+  for (int t = 0; t < 150; ++t) {
+    m->feature.push_back(rng.uniform(0, dims));
+    m->feature2.push_back(rng.uniform(0, dims));
+    m->lo.push_back(0.f);
+    m->lo2.push_back(0.f);
+    m->inv_width.push_back(50.f);
+    m->inv_width2.push_back(50.f);
+    for (int c = 0; c < 64; ++c) m->outputs.push_back(rng.uniform(-1.f, 1.f));
+  }
+  BoxScorer s(m);
+  cv::Mat grey;
+  cv::cvtColor(textured_frame(3), grey, cv::COLOR_BGR2GRAY);
+  for (const cv::Rect r : {cv::Rect(0, 0, 18, 36), cv::Rect(200, 90, 18, 36), cv::Rect(600, 400, 18, 36)}) {
+    const cv::Mat w = grey(r).clone();
+    const std::vector<float> d = hog_descriptor(w, m->hog);
+    CHECK(s.score_window(w) == m->score(d.data()));
+    CHECK(m->score(d.data()) != 0.0);
+  }
+}
+
 TEST_CASE("BoxScorer agrees with the resize path of score_region within one grey level per window pixel") {
   auto m = random_model(5);
   BoxScorer s(m);

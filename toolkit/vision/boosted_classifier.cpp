@@ -12,10 +12,15 @@ namespace {
 constexpr const char* kFormatName = "tagalong-boosted-hog";
 }
 
+const char* weak_kind_name(WeakKind k) { return k == WeakKind::joint ? "joint" : "single"; }
+
 double BoostedModel::score(const float* d, int n_weak) const {
   const int n = n_weak < 0 ? weak_count() : std::min(n_weak, weak_count());
   double h = 0;
-  for (int t = 0; t < n; ++t) h += weak_output(t, d[feature[t]]);
+  if (joint())
+    for (int t = 0; t < n; ++t) h += weak_output(t, d[feature[t]], d[feature2[t]]);
+  else
+    for (int t = 0; t < n; ++t) h += weak_output(t, d[feature[t]]);
   return h;
 }
 
@@ -25,20 +30,25 @@ double BoostedModel::score_window(const HogLevel& level, int gx, int gy) const {
                                        ") does not hold a whole window");
   const float* base = level.blocks_data() + level.window_base(gx, gy);
   double h = 0;
-  for (int t = 0; t < weak_count(); ++t) h += weak_output(t, base[level.dimension_offset(feature[t])]);
+  for (int t = 0; t < weak_count(); ++t) h += weak_output_at(t, [&](int d) { return base[level.dimension_offset(d)]; });
   return h;
 }
 
 std::vector<float> BoostedModel::score_all_windows(const HogLevel& level) const {
   const cv::Size n = level.window_positions();
   std::vector<float> out(static_cast<std::size_t>(n.area()));
-  std::vector<std::size_t> ofs(static_cast<std::size_t>(weak_count()));
-  for (int t = 0; t < weak_count(); ++t) ofs[std::size_t(t)] = level.dimension_offset(feature[t]);
+  const std::size_t T = std::size_t(weak_count());
+  std::vector<std::size_t> ofs(T), ofs2(joint() ? T : 0);
+  for (std::size_t t = 0; t < T; ++t) ofs[t] = level.dimension_offset(feature[t]);
+  for (std::size_t t = 0; t < ofs2.size(); ++t) ofs2[t] = level.dimension_offset(feature2[t]);
   for (int gy = 0; gy < n.height; ++gy)
     for (int gx = 0; gx < n.width; ++gx) {
       const float* base = level.blocks_data() + level.window_base(gx, gy);
       double h = 0;
-      for (int t = 0; t < weak_count(); ++t) h += weak_output(t, base[ofs[std::size_t(t)]]);
+      if (joint())
+        for (std::size_t t = 0; t < T; ++t) h += weak_output(int(t), base[ofs[t]], base[ofs2[t]]);
+      else
+        for (std::size_t t = 0; t < T; ++t) h += weak_output(int(t), base[ofs[t]]);
       out[std::size_t(gy) * n.width + gx] = float(h);
     }
   return out;
@@ -48,21 +58,31 @@ void BoostedModel::validate(const std::string& file) const {
   hog.validate(file);
   auto bad = [&](const std::string& field, const std::string& what) { throw InputError(file, field, what); };
   if (bins < 2 || bins > 256) bad("bins", "must be in 2..256, got " + std::to_string(bins));
+  if (joint() && (joint_bins < 2 || joint_bins > bins || joint_bins > 16))
+    bad("weak/joint_bins", "must be in 2..min(bins, 16), got " + std::to_string(joint_bins));
+  if (!joint() && joint_bins != 0) bad("weak/joint_bins", "single weak learners have no joint bins");
   const std::size_t n = feature.size();
   if (lo.size() != n || inv_width.size() != n)
     bad("weak/lo", "per-learner arrays differ in length (" + std::to_string(n) + " features, " +
                        std::to_string(lo.size()) + " lo, " + std::to_string(inv_width.size()) + " inv_width)");
-  if (outputs.size() != n * std::size_t(bins))
-    bad("weak/outputs", "expected " + std::to_string(n) + " x " + std::to_string(bins) + " values, got " +
+  const std::size_t n2 = joint() ? n : 0;
+  if (feature2.size() != n2 || lo2.size() != n2 || inv_width2.size() != n2)
+    bad("weak/feature2", std::string(weak_kind_name(kind)) + " learners need " + std::to_string(n2) +
+                             " second dimensions and edges, got " + std::to_string(feature2.size()) + " / " +
+                             std::to_string(lo2.size()) + " / " + std::to_string(inv_width2.size()));
+  if (outputs.size() != n * std::size_t(cells()))
+    bad("weak/outputs", "expected " + std::to_string(n) + " x " + std::to_string(cells()) + " values, got " +
                             std::to_string(outputs.size()));
   const int dims = hog.descriptor_size();
-  for (std::size_t t = 0; t < n; ++t) {
-    if (feature[t] < 0 || feature[t] >= dims)
-      bad("weak/feature", "learner " + std::to_string(t) + " reads dimension " + std::to_string(feature[t]) +
-                              " of a " + std::to_string(dims) + "-dimensional descriptor");
-    if (!std::isfinite(lo[t]) || !std::isfinite(inv_width[t]) || !(inv_width[t] > 0))
-      bad("weak/lo", "learner " + std::to_string(t) + " has non-finite or non-positive bin edges");
-  }
+  auto check_dim = [&](const char* field, std::size_t t, std::int32_t d, float l, float iw) {
+    if (d < 0 || d >= dims)
+      bad(field, "learner " + std::to_string(t) + " reads dimension " + std::to_string(d) + " of a " +
+                     std::to_string(dims) + "-dimensional descriptor");
+    if (!std::isfinite(l) || !std::isfinite(iw) || !(iw > 0))
+      bad(field, "learner " + std::to_string(t) + " has non-finite or non-positive bin edges");
+  };
+  for (std::size_t t = 0; t < n; ++t) check_dim("weak/feature", t, feature[t], lo[t], inv_width[t]);
+  for (std::size_t t = 0; t < n2; ++t) check_dim("weak/feature2", t, feature2[t], lo2[t], inv_width2[t]);
   for (float v : outputs)
     if (!std::isfinite(v)) bad("weak/outputs", "non-finite weak-learner output");
 }
@@ -101,11 +121,18 @@ void save_model(const BoostedModel& m, const std::string& path) {
     f.set_attr("/hog", "descriptor_size", std::int64_t(p.descriptor_size()));
     f.create_group("/weak");
     f.set_attr("/weak", "count", std::int64_t(m.weak_count()));
+    f.set_attr("/weak", "kind", std::string(weak_kind_name(m.kind)));
     f.set_attr("/weak", "bins", std::int64_t(m.bins));
+    f.set_attr("/weak", "joint_bins", std::int64_t(m.joint_bins));
     f.write("/weak/feature", m.feature);
     f.write("/weak/lo", m.lo);
     f.write("/weak/inv_width", m.inv_width);
-    f.write("/weak/outputs", m.outputs, {std::uint64_t(m.weak_count()), std::uint64_t(m.bins)});
+    if (m.joint()) {
+      f.write("/weak/feature2", m.feature2);
+      f.write("/weak/lo2", m.lo2);
+      f.write("/weak/inv_width2", m.inv_width2);
+    }
+    f.write("/weak/outputs", m.outputs, {std::uint64_t(m.weak_count()), std::uint64_t(m.cells())});
     f.create_group("/training");
     f.set_attr("/training", "digest", m.training_digest);
     f.set_attr("/training", "samples", m.training_samples);
@@ -154,10 +181,19 @@ BoostedModel load_model(const std::string& path, const HogParams* expected) {
     bad("hog/descriptor_size", "stored size does not follow from the stored HOG parameters");
   if (expected && *expected != m.hog)
     bad("hog", "HOG parameters differ from the caller's (model vs expected): " + m.hog.difference(*expected));
+  const std::string kind = f.attr_string("/weak", "kind");
+  if (kind == "joint") m.kind = WeakKind::joint;
+  else if (kind != "single") bad("weak/kind", "unknown weak-learner kind '" + kind + "' (single or joint)");
   m.bins = int(f.attr_int("/weak", "bins"));
+  m.joint_bins = int(f.attr_int("/weak", "joint_bins"));
   m.feature = f.read<std::int32_t>("/weak/feature");
   m.lo = f.read<float>("/weak/lo");
   m.inv_width = f.read<float>("/weak/inv_width");
+  if (m.joint()) {
+    m.feature2 = f.read<std::int32_t>("/weak/feature2");
+    m.lo2 = f.read<float>("/weak/lo2");
+    m.inv_width2 = f.read<float>("/weak/inv_width2");
+  }
   m.outputs = f.read<float>("/weak/outputs");
   if (f.attr_int("/weak", "count") != std::int64_t(m.feature.size()))
     bad("weak/count", "count attribute does not match the stored learners");

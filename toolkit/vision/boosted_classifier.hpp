@@ -1,10 +1,15 @@
 #pragma once
 // The Real AdaBoost pedestrian classifier of the paper (section 3.3, Eq. 8):
-// H(x) = sum_d h_d(x), each weak learner h_d reading one HOG dimension split
-// into B equal-width bins over [lo, lo + B / inv_width) (values outside fall
-// in the first or last bin) with one confidence output per bin. Inference
-// and the model file live here because they run on the robot; training is in
-// train/.
+// H(x) = sum_t h_t(x), with one of two kinds of weak learner per model:
+//  - single: h_t reads one HOG dimension split into B equal-width bins over
+//    [lo, lo + B / inv_width) (values outside fall in the first or last bin),
+//    one confidence output per bin;
+//  - joint (Mita et al., "Joint Haar-like features", ICCV 2005): h_t reads two
+//    dimensions, each quantised as above and then coarsened to J bins
+//    (code * J / B), one output per cell of the J x J joint domain, so a
+//    learner can respond to the co-occurrence of two gradient cues.
+// Inference and the model file live here because they run on the robot;
+// training is in train/.
 //
 // Typical tracker use, per frame:
 //   BoostedModel m = load_model("model.h5", &hog_params);
@@ -29,14 +34,23 @@ inline int quantise(float v, float lo, float inv_width, int bins) {
   return b < bins ? b : bins - 1;
 }
 
+enum class WeakKind { single, joint };
+const char* weak_kind_name(WeakKind k);
+
 struct BoostedModel {
-  static constexpr std::int64_t kFormatVersion = 1;
+  // 2: weak-learner kind and the joint learners' second dimension (1 had
+  // single learners only).
+  static constexpr std::int64_t kFormatVersion = 2;
 
   HogParams hog;
-  int bins = 16;                      // B, bins per weak learner (the trainer sets it)
-  std::vector<std::int32_t> feature;  // per weak learner: HOG dimension
+  WeakKind kind = WeakKind::single;
+  int bins = 16;                      // B, quantiser bins per dimension (the trainer sets it)
+  int joint_bins = 0;                 // J (joint only): bins per dimension of the joint domain, 2..B
+  std::vector<std::int32_t> feature;  // per weak learner: (first) HOG dimension
   std::vector<float> lo, inv_width;   // per weak learner: bin edges lo + k / inv_width
-  std::vector<float> outputs;         // weak learners x bins: h = 1/2 ln((W+ + eps)/(W- + eps))
+  std::vector<std::int32_t> feature2; // joint only: second dimension, and its edges
+  std::vector<float> lo2, inv_width2;
+  std::vector<float> outputs;         // weak learners x cells(): h = 1/2 ln((W+ + eps)/(W- + eps))
 
   // Provenance, stored in the file.
   std::string training_digest;        // SHA-like digest of the sorted training file list
@@ -44,9 +58,24 @@ struct BoostedModel {
   std::map<std::string, double> metrics;  // e.g. train_error, train_seconds
 
   int weak_count() const { return int(feature.size()); }
-  // Output of weak learner `t` for a descriptor value.
+  bool joint() const { return kind == WeakKind::joint; }
+  // Outputs per weak learner: B (single) or J * J (joint).
+  int cells() const { return joint() ? joint_bins * joint_bins : bins; }
+  // Output of single weak learner `t` for a descriptor value.
   float weak_output(int t, float v) const {
     return outputs[std::size_t(t) * bins + quantise(v, lo[t], inv_width[t], bins)];
+  }
+  // Output of joint weak learner `t` for the values of its two dimensions.
+  float weak_output(int t, float v, float v2) const {
+    const int a = quantise(v, lo[t], inv_width[t], bins) * joint_bins / bins;
+    const int b = quantise(v2, lo2[t], inv_width2[t], bins) * joint_bins / bins;
+    return outputs[std::size_t(t) * cells() + std::size_t(a * joint_bins + b)];
+  }
+  // Output of weak learner `t` (either kind) reading descriptor values
+  // through `at(dimension)`.
+  template <class At>
+  float weak_output_at(int t, const At& at) const {
+    return joint() ? weak_output(t, at(feature[t]), at(feature2[t])) : weak_output(t, at(feature[t]));
   }
   // H over the first `n_weak` learners (all when < 0) for one descriptor.
   double score(const float* descriptor, int n_weak = -1) const;

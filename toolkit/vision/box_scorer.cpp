@@ -17,14 +17,18 @@ BoxScorer::BoxScorer(std::shared_ptr<const BoostedModel> model) : model_(std::mo
   const int bhs = p.block_hist_size(), nby = p.blocks_per_window().height;
   // Descriptor layout (hog.hpp): block b = bx * nby + by, then bhs values.
   std::map<int, int> slot;  // descriptor block -> used-block slot
-  for (int t = 0; t < model_->weak_count(); ++t) {
-    const int b = model_->feature[std::size_t(t)] / bhs;
+  auto offset_of = [&](int dim) {
+    const int b = dim / bhs;
     auto it = slot.find(b);
     if (it == slot.end()) {
       it = slot.emplace(b, int(block_xy_.size())).first;
       block_xy_.emplace_back((b / nby) * p.block_stride.width, (b % nby) * p.block_stride.height);
     }
-    learner_ofs_.push_back(std::size_t(it->second) * bhs + std::size_t(model_->feature[std::size_t(t)] % bhs));
+    return std::size_t(it->second) * bhs + std::size_t(dim % bhs);
+  };
+  for (int t = 0; t < model_->weak_count(); ++t) {
+    learner_ofs_.push_back(offset_of(model_->feature[std::size_t(t)]));
+    if (model_->joint()) learner_ofs2_.push_back(offset_of(model_->feature2[std::size_t(t)]));
   }
   blocks_.assign(block_xy_.size() * std::size_t(bhs), 0.f);
 }
@@ -38,7 +42,11 @@ double BoxScorer::score_window(const cv::Mat& w) {
   for (std::size_t k = 0; k < block_xy_.size(); ++k)
     hog_detail::block_histogram(ov_, votes_, block_xy_[k].x, block_xy_[k].y, p, blocks_.data() + k * bhs);
   double h = 0;  // same order as BoostedModel::score
-  for (int t = 0; t < model_->weak_count(); ++t) h += model_->weak_output(t, blocks_[learner_ofs_[std::size_t(t)]]);
+  if (model_->joint())
+    for (int t = 0; t < model_->weak_count(); ++t)
+      h += model_->weak_output(t, blocks_[learner_ofs_[std::size_t(t)]], blocks_[learner_ofs2_[std::size_t(t)]]);
+  else
+    for (int t = 0; t < model_->weak_count(); ++t) h += model_->weak_output(t, blocks_[learner_ofs_[std::size_t(t)]]);
   return h;
 }
 

@@ -48,6 +48,7 @@ class BoxScorer {
   std::vector<hog_detail::PixelVote> votes_;
   std::vector<cv::Point> block_xy_;      // top-left pixel of each used block in the window
   std::vector<std::size_t> learner_ofs_; // per weak learner: offset into blocks_
+  std::vector<std::size_t> learner_ofs2_;// joint learners: offset of the second dimension
   std::vector<float> blocks_;            // used blocks x block_hist_size
   hog_detail::OrientationVotes ov_;
   cv::Mat grey_, padded_, integral_, window_;
