@@ -133,6 +133,28 @@ double learner_z(const double* W, int C, double eps, double s, int J = 0) {
   return z;
 }
 
+// Bin weights (2 * cells per dimension, at W + d * 2 * cells) and Z (z[d])
+// of each dimension d in `dims`, OpenMP over groups of kGroup of them;
+// `cell_of(codes of d, i)` is sample i's cell. J > 0: joint learners.
+template <class CellOf>
+void weigh_dimensions(const std::vector<int>& dims, const std::uint8_t* codes, int N, const float* w, int P, int cells,
+                      int J, double eps, double s, const CellOf& cell_of, double* W, double* z, int threads) {
+  const int n = int(dims.size()), groups = (n + kGroup - 1) / kGroup;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int g = 0; g < groups; ++g) {
+    const int k0 = g * kGroup, nd = std::min(kGroup, n - k0);
+    const std::uint8_t* code[kGroup];
+    double* out[kGroup];
+    for (int k = 0; k < nd; ++k) {
+      const int d = dims[std::size_t(k0 + k)];
+      code[k] = codes + std::size_t(d) * N;
+      out[k] = W + std::size_t(d) * 2 * cells;
+    }
+    bin_weights([&](int k, int i) { return cell_of(code[k], i); }, nd, w, P, N, cells, out);
+    for (int k = 0; k < nd; ++k) z[std::size_t(dims[std::size_t(k0 + k)])] = learner_z(out[k], cells, eps, s, J);
+  }
+}
+
 }  // namespace
 
 BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<std::int8_t>& labels,
@@ -178,6 +200,8 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
   std::vector<int> partners;
   std::vector<double> z2(joint ? std::size_t(D) : 0), W2_all(joint ? std::size_t(D) * 2 * C : 0);
   const int threads = std::max(1, opt.threads);
+  std::vector<int> all_dims(static_cast<std::size_t>(D));
+  std::iota(all_dims.begin(), all_dims.end(), 0);
 
   BoostResult res;
   BoostedModel& m = res.model;
@@ -187,19 +211,8 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
   m.joint_bins = J;
   std::vector<std::uint8_t> cell(static_cast<std::size_t>(N));  // each sample's cell of the chosen learner
   for (int t = 0; t < opt.weak; ++t) {
-    const int groups = (D + kGroup - 1) / kGroup;
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (int g = 0; g < groups; ++g) {
-      const int d0 = g * kGroup, nd = std::min(kGroup, D - d0);
-      const std::uint8_t* code[kGroup];
-      double* out[kGroup];
-      for (int k = 0; k < nd; ++k) {
-        code[k] = codes.data() + std::size_t(d0 + k) * N;
-        out[k] = W_all.data() + std::size_t(d0 + k) * 2 * B;
-      }
-      bin_weights([&](int k, int i) { return code[k][i]; }, nd, w.data(), P, N, B, out);
-      for (int k = 0; k < nd; ++k) z[std::size_t(d0 + k)] = learner_z(out[k], B, eps, opt.smoothing);
-    }
+    weigh_dimensions(all_dims, codes.data(), N, w.data(), P, B, 0, eps, opt.smoothing,
+                     [](const std::uint8_t* c, int i) { return c[i]; }, W_all.data(), z.data(), threads);
     int best = 0;
     for (int d = 1; d < D; ++d)
       if (z[std::size_t(d)] < z[std::size_t(best)]) best = d;  // strict: ties keep the lowest index
@@ -229,22 +242,10 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
         std::sort(partners.begin(), partners.end());
       }
       for (int i = 0; i < N; ++i) row[std::size_t(i)] = std::uint8_t(coarse[code[i]] * J);
-      const int pn = int(partners.size()), pgroups = (pn + kGroup - 1) / kGroup;
-#pragma omp parallel for schedule(static) num_threads(threads)
-      for (int g = 0; g < pgroups; ++g) {
-        const int k0 = g * kGroup, nd = std::min(kGroup, pn - k0);
-        const std::uint8_t* code2[kGroup];
-        double* out[kGroup];
-        for (int k = 0; k < nd; ++k) {
-          const int d = partners[std::size_t(k0 + k)];
-          code2[k] = codes.data() + std::size_t(d) * N;
-          out[k] = W2_all.data() + std::size_t(d) * 2 * C;
-        }
-        const std::uint8_t* r = row.data();
-        bin_weights([&](int k, int i) { return r[i] + coarse[code2[k][i]]; }, nd, w.data(), P, N, C, out);
-        for (int k = 0; k < nd; ++k)
-          z2[std::size_t(partners[std::size_t(k0 + k)])] = learner_z(out[k], C, eps, opt.smoothing, J);
-      }
+      const std::uint8_t* r = row.data();
+      weigh_dimensions(partners, codes.data(), N, w.data(), P, C, J, eps, opt.smoothing,
+                       [&](const std::uint8_t* c, int i) { return r[i] + coarse[c[i]]; }, W2_all.data(), z2.data(),
+                       threads);
       int best2 = partners.front();
       for (int d : partners)
         if (z2[std::size_t(d)] < z2[std::size_t(best2)]) best2 = d;
