@@ -100,19 +100,26 @@ void bin_confidences(const double* W, int B, double eps, double s, double* h) {
     h[j] = 0.5 * std::log((smoothed(W, j, B, 1, s) + eps) / (smoothed(W + B, j, B, 1, s) + eps));
 }
 
-// The same for a J x J joint domain (cell a * J + b; positives [0, J*J),
-// negatives [J*J, 2 J*J)): the 1-D smoothing along b, then along a.
-void joint_confidences(const double* W, int J, double eps, double s, double* h) {
+// Smoothed weights of a J x J joint domain (cell a * J + b; positives
+// [0, J*J), negatives [J*J, 2 J*J)): the 1-D rule along b, then along a.
+void joint_smoothed(const double* W, int J, double s, double* S) {
   const int C = J * J;
-  double S[2][256], T[256];
+  double T[256];
   for (int c = 0; c < 2; ++c) {
     const double* Wc = W + std::size_t(c) * C;
     for (int a = 0; a < J; ++a)
       for (int b = 0; b < J; ++b) T[a * J + b] = smoothed(Wc + a * J, b, J, 1, s);
     for (int a = 0; a < J; ++a)
-      for (int b = 0; b < J; ++b) S[c][a * J + b] = smoothed(T + b, a, J, J, s);
+      for (int b = 0; b < J; ++b) S[c * C + a * J + b] = smoothed(T + b, a, J, J, s);
   }
-  for (int k = 0; k < C; ++k) h[k] = 0.5 * std::log((S[0][k] + eps) / (S[1][k] + eps));
+}
+
+// Confidences of the joint cells from the smoothed weights.
+void joint_confidences(const double* W, int J, double eps, double s, double* h) {
+  const int C = J * J;
+  double S[2 * 256];
+  joint_smoothed(W, J, s, S);
+  for (int k = 0; k < C; ++k) h[k] = 0.5 * std::log((S[k] + eps) / (S[C + k] + eps));
 }
 
 // Schapire-Singer Z of a learner with C cells: 2 sum_j sqrt(W+_j W-_j) is the
@@ -126,10 +133,21 @@ double learner_z(const double* W, int C, double eps, double s, int J = 0) {
     for (int j = 0; j < C; ++j) z += std::sqrt(W[j] * W[C + j]);
     return 2 * z;
   }
-  double h[256];
-  if (J > 0) joint_confidences(W, J, eps, s, h);
-  else bin_confidences(W, C, eps, s, h);
-  for (int j = 0; j < C; ++j) z += W[j] * std::exp(-h[j]) + W[C + j] * std::exp(h[j]);
+  // With h = 1/2 ln(a+ / a-), a = smoothed W + eps: e^h = sqrt(a+ / a-), so
+  // W+ e^-h + W- e^h = (W+ a- + W- a+) / sqrt(a+ a-): one square root per
+  // cell instead of a log and two exps (this loop runs for every dimension
+  // and every partner of every round). Empty cells add nothing.
+  double S[2 * 256];
+  if (J > 0) joint_smoothed(W, J, s, S);
+  else
+    for (int c = 0; c < 2; ++c)
+      for (int j = 0; j < C; ++j) S[c * C + j] = smoothed(W + c * C, j, C, 1, s);
+  for (int j = 0; j < C; ++j) {
+    const double wp = W[j], wn = W[C + j];
+    if (wp == 0 && wn == 0) continue;
+    const double ap = S[j] + eps, an = S[C + j] + eps;
+    z += (wp * an + wn * ap) / std::sqrt(ap * an);
+  }
   return z;
 }
 

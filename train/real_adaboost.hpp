@@ -29,11 +29,11 @@ struct BoostOptions {
   double eps = -1;     // <= 0: 1 / number of samples (Schapire & Singer's suggested order)
   bool balanced_init = true;  // initial weights give each class half the mass (our choice; S&S use uniform)
   double shrinkage = 0.5;     // learning rate nu in (0, 1]: each weak learner's outputs are scaled by it (ours, T1-measured)
-  double smoothing = 0.3;     // s in [0, 1): bin weights blended with their neighbours' before h (ours, T1-measured);
+  double smoothing = 0.5;     // s in [0, 1): bin weights blended with their neighbours' before h (ours, T1-measured);
                               // Z is then the loss of those outputs, sum W+ e^-h + W- e^h
   double range_quantile = 0;  // q in [0, 0.5): bin range of a dimension from its q and 1-q quantiles, not min / max
-  WeakKind weak_kind = WeakKind::single;  // single | joint (pairs of dimensions)
-  int joint_bins = 8;         // J: bins per dimension of a joint learner's J x J domain, 2..min(bins, 16)
+  WeakKind weak_kind = WeakKind::joint;  // single | joint (pairs of dimensions; ours, T1-measured)
+  int joint_bins = 16;        // J: bins per dimension of a joint learner's J x J domain, 2..min(bins, 16)
   int joint_candidates = 0;   // partners searched per round: 0 = all dimensions, K = the K best single ones
   int threads = 1;
 

@@ -215,6 +215,7 @@ int run_bench(const BenchOptions& o) {
   const double per_weak_wall = boost_wall / fig_weak, per_weak_cpu = boost_cpu / fig_weak;
   const double cvb_per_wall = cvb_wall / o.cv_boost_weak, cvb_per_cpu = cvb_cpu / o.cv_boost_weak;
   j["train"] = {{"samples", train.labels.size()}, {"weak", fig_weak}, {"config_weak", bo.weak}, {"bins", bo.bins},
+                {"weak_kind", weak_kind_name(bo.weak_kind)}, {"joint_bins", bo.joint_bins}, {"joint_candidates", bo.joint_candidates},
                 {"descriptor_size", cfg.hog.descriptor_size()}, {"boost_all_weak_wall_s", boost_all_wall},
                 {"load_wall_s", load_wall}, {"load_cpu_s", load_cpu},
                 {"hog_wall_s", hog_wall}, {"hog_cpu_s", hog_cpu}, {"quantise_wall_s", quant_wall}, {"quantise_cpu_s", quant_cpu},
@@ -243,8 +244,14 @@ int run_bench(const BenchOptions& o) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::printf("data: %s%s, train sets 1,2,3 (%zu crops), test T1 (%zu), %d threads; machine shared: CPU s beside wall s\n\n",
+  std::printf("data: %s%s, train sets 1,2,3 (%zu crops), test T1 (%zu), %d threads; machine shared: CPU s beside wall s\n",
               dir.c_str(), synthetic ? " (synthetic)" : "", train.labels.size(), test.labels.size(), bo.threads);
+  std::printf("weak learners: %s%s, %d bins per dimension\n\n", weak_kind_name(bo.weak_kind),
+              bo.weak_kind == WeakKind::joint
+                  ? cv::format(" (pairs, %d x %d joint cells, partners: %s)", bo.joint_bins, bo.joint_bins,
+                               bo.joint_candidates ? cv::format("best %d", bo.joint_candidates).c_str() : "all").c_str()
+                  : "",
+              bo.bins);
   std::printf("%-44s %12s %12s\n", "figure", "ours", "baseline");
   std::printf("%-44s %6.2f wall %10s\n", ("train " + std::to_string(fig_weak) + " weak incl. HOG, s (target < 30)").c_str(),
               ours_train_wall, "");

@@ -43,7 +43,7 @@ void run_classifier_stage(DemoContext& ctx) {
   rep << "## Classifier (HOG + Real AdaBoost, section 3.3)\n\n"
       << "Data: " << (real ? "Daimler " + req.daimler_dir : std::string("embedded synthetic pedestrian set")) << ", sets 1,2,3"
       << (req.max_per_class ? " (first " + std::to_string(req.max_per_class) + " per set and class)" : std::string())
-      << ": " << r.train_samples << " crops; " << r.model.weak_count() << " weak learners, " << r.model.bins
+      << ": " << r.train_samples << " crops; " << r.model.weak_count() << " " << weak_kind_name(r.model.kind) << " weak learners, " << r.model.bins
       << " bins.\n\n"
       << "Training time " << std::fixed << std::setprecision(2) << r.hog_seconds + r.quantise_seconds + r.boost_seconds
       << " s (HOG " << r.hog_seconds << " s, boosting " << r.boost_seconds << " s, " << ctx.threads << " threads).\n\n"

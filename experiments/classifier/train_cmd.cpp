@@ -77,8 +77,10 @@ int run_train(const TrainCmdOptions& o) {
   }
   std::cout << "data: " << req.daimler_dir << (synthetic ? " (embedded synthetic set)" : "") << ", sets " << o.sets
             << ": " << r.train_samples << " crops (" << r.train_positives << " pedestrians)\n"
-            << "model: " << o.out << " (" << r.model.weak_count() << " weak learners, " << r.model.bins
-            << " bins, training error " << r.model.metrics.at("train_error") << ")\n"
+            << "model: " << o.out << " (" << r.model.weak_count() << " " << weak_kind_name(r.model.kind)
+            << " weak learners, " << r.model.bins << " bins"
+            << (r.model.joint() ? " (joint " + std::to_string(r.model.joint_bins) + " x " + std::to_string(r.model.joint_bins) + ")" : "")
+            << ", training error " << r.model.metrics.at("train_error") << ")\n"
             << "time: load " << r.load_seconds << " s, HOG " << r.hog_seconds << " s, quantise " << r.quantise_seconds
             << " s, boosting " << r.boost_seconds << " s (" << req.threads << " threads)\n";
   for (std::size_t k = 0; k < r.mined_negatives.size(); ++k)

@@ -43,6 +43,7 @@ TEST_CASE("one Real AdaBoost round matches hand-computed bin weights, Z and outp
   const std::vector<std::int8_t> y = {1, 1, 1, 1, -1, -1, -1, -1};
   const QuantisedFeatures q = toy_codes({{0, 0, 0, 1, 1, 1, 1, 0}, {0, 1, 0, 1, 0, 1, 0, 1}}, 2);
   BoostOptions o;
+  o.weak_kind = WeakKind::single;
   o.weak = 1;
   o.bins = 2;
   o.eps = 1e-3;
@@ -66,6 +67,7 @@ TEST_CASE("the second round uses the reweighted samples") {
   const QuantisedFeatures q =
       toy_codes({{0, 0, 0, 1, 1, 1, 1, 0}, {0, 1, 0, 1, 0, 1, 0, 1}, {0, 0, 0, 1, 1, 1, 1, 1}}, 2);
   BoostOptions o;
+  o.weak_kind = WeakKind::single;
   o.weak = 2;
   o.bins = 2;
   o.eps = 1e-9;
@@ -192,6 +194,7 @@ TEST_CASE("shrinkage scales the outputs; smoothing blends each bin's weights wit
   const std::vector<std::int8_t> y = {1, 1, 1, -1, -1, -1};
   const QuantisedFeatures q = toy_codes({{0, 0, 1, 1, 2, 2}}, 3);
   BoostOptions o;
+  o.weak_kind = WeakKind::single;
   o.weak = 1;
   o.bins = 3;
   o.eps = 1e-2;
@@ -286,6 +289,7 @@ TEST_CASE("identical models from 1 and 2 threads") {
   }
   const QuantisedFeatures q = toy_codes(codes, 32);
   BoostOptions o;
+  o.weak_kind = WeakKind::single;
   o.weak = 30;
   o.bins = 32;
   o.threads = 1;
@@ -314,6 +318,7 @@ TEST_CASE("identical models from 1 and 2 threads") {
 TEST_CASE("training refuses empty, one-class and mismatched input") {
   const QuantisedFeatures q = toy_codes({{0, 1, 0, 1}}, 2);
   BoostOptions o;
+  o.weak_kind = WeakKind::single;
   o.bins = 2;
   CHECK_THROWS_AS(train_real_adaboost(q, {1, 1, 1, 1}, toy_hog(1), o), InputError);
   CHECK_THROWS_AS(train_real_adaboost(q, {1, -1}, toy_hog(1), o), InputError);
@@ -333,6 +338,16 @@ TEST_CASE("boost section of configs/paper.yaml equals the defaults; bad values a
   CHECK(o.shrinkage == d.shrinkage);
   CHECK(o.smoothing == d.smoothing);
   CHECK(o.range_quantile == d.range_quantile);
+  CHECK(o.weak_kind == d.weak_kind);
+  CHECK(o.joint_bins == d.joint_bins);
+  CHECK(o.joint_candidates == d.joint_candidates);
+  const BoostOptions j = BoostOptions::from_yaml(ConfigReader(YAML::Load("{weak_kind: joint, joint_bins: 4}"), "x.yaml", "boost"));
+  CHECK(j.weak_kind == WeakKind::joint);
+  CHECK(j.joint_bins == 4);
+  CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{weak_kind: triple}"), "x.yaml", "boost")), InputError);
+  CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{weak_kind: joint, joint_bins: 17}"), "x.yaml", "boost")),
+                  InputError);
+  CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{joint_candidates: -1}"), "x.yaml", "boost")), InputError);
   CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{shrinkage: 0}"), "x.yaml", "boost")), InputError);
   CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{smoothing: 1}"), "x.yaml", "boost")), InputError);
   CHECK_THROWS_AS(BoostOptions::from_yaml(ConfigReader(YAML::Load("{bins: 1}"), "x.yaml", "boost")), InputError);
