@@ -112,6 +112,11 @@ mapping:
     hypothesis_rot_step_deg: 10.0
     hypothesis_rot_count: 2
     hypothesis_early_stop: true  # +-20 deg only when +-10 found nothing good (time)
+    hypothesis_by_score: true    # rotation hypotheses chosen by the correlative score, not the inlier count (fhw)
+    score_sigma_m: 0.05       # correlative score: Gaussian kernel around the reference points...
+    score_resolution_m: 0.05  # ...rasterised into a lookup table of this cell
+    score_max_range_m: 15.0
+    degenerate_score_margin: -1.0  # off: keeping a corridor slide that scores better made aces worse
     degenerate_ratio: 0.02    # corridor test: eigenvalue share of the largest
   pcl_icp:                    # baseline: PCL point-to-point ICP, 2-D estimation
     max_iterations: 50

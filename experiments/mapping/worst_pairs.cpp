@@ -7,8 +7,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/pcl_icp.hpp"
 #include "mapping/plicp.hpp"
 #include "mapping/scan_points.hpp"
+#include "mapping/scan_score.hpp"
 
 namespace tagalong::eval {
 namespace {
@@ -19,10 +21,14 @@ struct PairError {
   double score() const { return std::max(t_m / 0.2, r_deg / 5.0); }
 };
 
-PairError error_of(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t k) {
-  const Pose2 e = ref[k - 1].between(ref[k]).inverse() * est[k - 1].between(est[k]);
+PairError error_of(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t k, std::size_t from) {
+  const Pose2 e = ref[from].between(ref[k]).inverse() * est[from].between(est[k]);
   return {k, e.translation().norm(), std::abs(e.theta_rad) * 180.0 / M_PI};
 }
+PairError error_of(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t k) {
+  return error_of(est, ref, k, k - 1);
+}
+bool gross(const PairError& e) { return e.t_m > 0.2 || e.r_deg > 5.0; }
 
 // Reference scan grey, current scan at the reference motion green, at the
 // odometry seed blue, at the estimate red; 100 px per metre around the robot.
@@ -85,6 +91,38 @@ void report_worst_pairs(const Log& log, const std::string& log_name, const Metho
       const Pose2 d = rm.inverse() * r.motion;
       std::snprintf(line, sizeof line, " | from ref %.3f / %.2f%s", d.translation().norm(),
                     std::abs(d.theta_rad) * 180.0 / M_PI, r.ok ? "" : " (failed)");
+      out << line;
+    }
+    // Whose error is it? If the reference's pose k alone is off, both of our
+    // independent matches k-1 -> k and k -> k+1 miss it by opposite amounts
+    // and our two-step motion k-1 -> k+1 agrees with the reference's; PCL's
+    // ICP (an independent matcher) then also disagrees with the reference.
+    if (e.k + 1 < n) {
+      const PairError two = error_of(method.poses, ref, e.k + 1, e.k - 1);
+      const PairError next = error_of(method.poses, ref, e.k + 1);
+      const mapping::ScanPoints a = mapping::prepare_scan(log.scans[e.k - 1], opt.points);
+      const mapping::ScanPoints b = mapping::prepare_scan(log.scans[e.k], opt.points);
+      std::string pcl = "-";
+      if (opt.pcl_icp.available()) {
+        const auto pr = mapping::match_pcl_icp(a, b, odometry.poses[e.k - 1].between(odometry.poses[e.k]), opt.pcl_icp);
+        const Pose2 dp = rm.inverse() * pr.motion;
+        const Pose2 du = method.poses[e.k - 1].between(method.poses[e.k]).inverse() * pr.motion;
+        std::snprintf(line, sizeof line, "%.3f / %.2f (from ours %.3f / %.2f)%s", dp.translation().norm(),
+                      std::abs(dp.theta_rad) * 180.0 / M_PI, du.translation().norm(),
+                      std::abs(du.theta_rad) * 180.0 / M_PI, pr.ok ? "" : " failed");
+        pcl = line;
+      }
+      {
+        const mapping::ScanScoreField f(a, {});
+        const Pose2 om = odometry.poses[e.k - 1].between(odometry.poses[e.k]);
+        const Pose2 um = method.poses[e.k - 1].between(method.poses[e.k]);
+        std::snprintf(line, sizeof line, " | score ref %.3f ours %.3f odo %.3f", f.score(b, rm), f.score(b, um),
+                      f.score(b, om));
+        out << line;
+      }
+      const bool ref_suspect = gross(e) && gross(next) && !gross(two);
+      std::snprintf(line, sizeof line, " | next %.3f / %.2f, two-step %.3f / %.2f | pcl %s%s", next.t_m, next.r_deg,
+                    two.t_m, two.r_deg, pcl.c_str(), ref_suspect ? " | REFERENCE POSE SUSPECT" : "");
       out << line;
     }
     out << "\n";

@@ -66,7 +66,7 @@ TEST_CASE("Bad input is counted and the builder carries on with odometry") {
   CHECK(r.poses.size() == log.scans.size());
   for (const auto& p : r.poses) CHECK(std::isfinite(p.x_m));
   CHECK_FALSE(r.messages.empty());
-  // The jump did not teleport the trajectory: ICP from zero motion found the step.
+  // The jump did not teleport the trajectory: ICP seeded with the last motion found the step.
   const Pose2 ref6 = log.reference_poses[5].between(log.reference_poses[6]);
   CHECK((r.increments[6].translation() - ref6.translation()).norm() < 0.05);
 

@@ -23,7 +23,8 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
                 "cauchy_min_m", "cauchy_gate_share", "converge_trans_m", "converge_rot_rad", "min_correspondences",
                 "min_inlier_fraction", "good_inlier_fraction", "hypothesis_rot_step_deg", "hypothesis_rot_count",
                 "hypothesis_early_stop",
-                "degenerate_ratio"});
+                "degenerate_ratio", "score_sigma_m", "score_resolution_m", "score_max_range_m",
+                "hypothesis_by_score", "degenerate_score_margin"});
   i.get("max_iterations", o.icp.max_iterations);
   i.get("max_corr_dist_start_m", o.icp.max_corr_dist_start_m);
   i.get("max_corr_dist_end_m", o.icp.max_corr_dist_end_m);
@@ -42,6 +43,12 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   i.get("hypothesis_rot_count", o.icp.hypothesis_rot_count);
   i.get("hypothesis_early_stop", o.icp.hypothesis_early_stop);
   i.get("degenerate_ratio", o.icp.degenerate_ratio);
+  i.get("score_sigma_m", o.icp.score_sigma_m);
+  i.get("score_resolution_m", o.icp.score_resolution_m);
+  i.get("score_max_range_m", o.icp.score_max_range_m);
+  i.get("hypothesis_by_score", o.icp.hypothesis_by_score);
+  i.get("degenerate_score_margin", o.icp.degenerate_score_margin);
+  if (!(o.icp.score_sigma_m > 0) || !(o.icp.score_resolution_m > 0)) i.fail("score_sigma_m", "score sigma and resolution must be positive");
   if (!(o.icp.gate_shrink > 0 && o.icp.gate_shrink <= 1)) i.fail("gate_shrink", "must be in (0, 1]");
   if (!(o.icp.trim_fraction >= 0 && o.icp.trim_fraction < 1)) i.fail("trim_fraction", "must be in [0, 1)");
   if (o.icp.max_iterations < 1) i.fail("max_iterations", "must be at least 1");

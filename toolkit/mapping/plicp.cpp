@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
+#include <optional>
 #include <Eigen/Eigenvalues>
+
+#include "mapping/scan_score.hpp"
 
 namespace tagalong::mapping {
 namespace {
@@ -62,8 +65,31 @@ int nearest_in_angular_order(const ScanPoints& ref, const Pose2& mount_inv, cons
   return best;
 }
 
+// The correlative score of the pair, its lookup table built on first use
+// (most pairs never need it).
+class LazyScore {
+ public:
+  LazyScore(const ScanPoints& ref, const ScanPoints& cur, const PlIcpOptions& opt) : ref_(ref), cur_(cur), opt_(opt) {}
+  double operator()(const Pose2& motion) {
+    if (!field_) {
+      ScanScoreOptions so;
+      so.sigma_m = opt_.score_sigma_m;
+      so.resolution_m = opt_.score_resolution_m;
+      so.max_range_m = opt_.score_max_range_m;
+      field_.emplace(ref_, so);
+    }
+    return field_->score(cur_, motion);
+  }
+
+ private:
+  const ScanPoints& ref_;
+  const ScanPoints& cur_;
+  const PlIcpOptions& opt_;
+  std::optional<ScanScoreField> field_;
+};
+
 PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& seed, const PlIcpOptions& opt,
-                     const Pose2& prior, bool refine) {
+                     const Pose2& prior, bool refine, LazyScore& score) {
   PlIcpResult res;
   Pose2 T = seed;
   const Pose2 mount_inv = ref.mount.inverse();
@@ -194,8 +220,17 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
         back += v * v.dot(d);
       }
     const Pose2 reset(T.x_m + back(0), T.y_m + back(1), wrap_angle(T.theta_rad + back(2) / L_used));
-    PlIcpResult again = run_once(ref, cur, reset, opt, prior, true);
+    PlIcpResult again = run_once(ref, cur, reset, opt, prior, true, score);
     again.iterations += res.iterations;
+    if (opt.degenerate_score_margin >= 0) {
+      // The information test says the scans cannot see this direction; the
+      // correlative score may disagree (a door frame, the corridor's end):
+      // keep the pose the scans converged to when it scores clearly better.
+      PlIcpResult kept = run_once(ref, cur, T, opt, prior, true, score);
+      const int it = again.iterations + kept.iterations;
+      if (kept.ok && (!again.ok || score(kept.motion) > score(again.motion) + opt.degenerate_score_margin)) again = kept;
+      again.iterations = it;
+    }
     return again;
   }
   // Final report at the final gate and pose.
@@ -227,8 +262,9 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
   return res;
 }
 
-bool better(const PlIcpResult& a, const PlIcpResult& b) {
+bool better(const PlIcpResult& a, const PlIcpResult& b, const PlIcpOptions& opt, LazyScore& score) {
   if (a.ok != b.ok) return a.ok;
+  if (opt.hypothesis_by_score) return score(a.motion) > score(b.motion);
   if (std::abs(a.inlier_fraction - b.inlier_fraction) > 0.02) return a.inlier_fraction > b.inlier_fraction;
   return a.residual_m < b.residual_m;
 }
@@ -246,7 +282,8 @@ PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, 
                 std::to_string(current.size()) + ")";
     return r;
   }
-  PlIcpResult best = run_once(reference, current, seed, opt, seed, false);
+  LazyScore score(reference, current, opt);
+  PlIcpResult best = run_once(reference, current, seed, opt, seed, false, score);
   best.hypotheses_tried = 1;
   int iters = best.iterations, tried = 1;
   if (!best.ok || best.inlier_fraction < opt.good_inlier_fraction) {
@@ -257,10 +294,10 @@ PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, 
       for (int sgn : {1, -1}) {
         const double off = sgn * k * opt.hypothesis_rot_step_deg * M_PI / 180.0;
         PlIcpResult r = run_once(reference, current, Pose2(seed.x_m, seed.y_m, wrap_angle(seed.theta_rad + off)), opt,
-                                 seed, false);
+                                 seed, false, score);
         iters += r.iterations;
         ++tried;
-        if (better(r, best)) best = r;
+        if (better(r, best, opt, score)) best = r;
       }
       done = opt.hypothesis_early_stop && best.ok && best.inlier_fraction >= opt.good_inlier_fraction;
     }

@@ -44,6 +44,13 @@ struct PlIcpOptions {
   // A direction of the information matrix (rotation scaled by the mean point
   // distance) with eigenvalue below this share of the largest is degenerate.
   double degenerate_ratio = 0.02;
+  // Correlative score (mapping/scan_score.hpp) used to choose between poses
+  // ICP's own cost cannot tell apart.
+  double score_sigma_m = 0.05;
+  double score_resolution_m = 0.05;
+  double score_max_range_m = 15.0;
+  bool hypothesis_by_score = true;      // choose among rotation hypotheses by the score (else inlier fraction)
+  double degenerate_score_margin = -1;  // >= 0: keep a degenerate match off odometry when it scores this much better
 };
 
 struct PlIcpResult {

@@ -39,7 +39,7 @@ std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt
   if (log.scan_odometry.size() != n) {
     if (n > 1) {
       w.no_odometry = 1;
-      note(messages, "log has no odometry per scan: every step seeded with zero motion");
+      note(messages, "log has no odometry per scan: every step seeded with the last motion");
     }
     return inc;
   }
@@ -51,7 +51,7 @@ std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt
         std::abs(u.theta_rad) > opt.odometry_jump_deg * kDeg) {
       ++w.odometry_jumps;
       note(messages, "scan " + std::to_string(k) + ": odometry jump (" + std::to_string(u.translation().norm()) +
-                         " m), step seeded with zero motion");
+                         " m), step seeded with the last motion");
       u = Pose2();
     } else if (trusted) {
       (*trusted)[k] = 1;
@@ -100,7 +100,11 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
                                                      opt.points);
       if (k > 0) {
         PairReport& rep = res.reports[k];
-        Pose2 u = odo[k];
+        // Without trusted odometry (a jump, none at all) the last step's
+        // motion is a better guess than standing still (constant velocity):
+        // it is also what a corridor's unseen direction is put back to.
+        const Pose2 seed = trusted[k] || k < 2 ? odo[k] : res.increments[k - 1];
+        Pose2 u = seed;
         bool ok = false;
         const bool enough = int(cur.size()) >= opt.icp.min_correspondences &&
                             int(prev.size()) >= opt.icp.min_correspondences;
@@ -110,7 +114,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
           note(res.messages, "scan " + std::to_string(k) + ": too few valid beams (" + std::to_string(cur.size()) +
                                  "), step on odometry");
         } else if (matcher == Matcher::PlIcp) {
-          const PlIcpResult r = match_plicp(prev, cur, odo[k], opt.icp);
+          const PlIcpResult r = match_plicp(prev, cur, seed, opt.icp);
           iters += r.iterations;
           rep.degenerate = r.degenerate;
           rep.hypotheses = r.hypotheses_tried;
@@ -126,7 +130,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             note(res.messages, "scan " + std::to_string(k) + ": ICP failed (" + r.failure + "), step on odometry");
           }
         } else {
-          const PclIcpResult r = match_pcl_icp(prev, cur, odo[k], opt.pcl_icp);
+          const PclIcpResult r = match_pcl_icp(prev, cur, seed, opt.pcl_icp);
           if (r.ok) {
             u = r.motion;
             ok = true;
@@ -138,7 +142,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         ms += thread_cpu_ms() - t0;
         ++res.pairs;
         if (ok) {
-          const Pose2 corr = odo[k].between(u);
+          const Pose2 corr = seed.between(u);
           const bool strong = matcher == Matcher::PlIcp && rep.residual_m <= opt.strong_match_residual_m &&
                               rep.inlier_fraction >= opt.strong_match_inlier_fraction;
           // Without trusted odometry there is nothing to bound the match by.
@@ -146,7 +150,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
                                             (!strong && std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg)))) {
             rep.failure = "correction beyond bounds";
             note(res.messages, "scan " + std::to_string(k) + ": match too far from odometry, step on odometry");
-            u = odo[k];
+            u = seed;
             ok = false;
           }
         }

@@ -17,7 +17,7 @@ enum class Matcher { Odometry, PlIcp, PclIcp };
 const char* matcher_name(Matcher m);  // "odometry", "icp", "pcl_icp"
 
 struct TrajectoryWarnings {
-  std::size_t no_odometry = 0;   // 1 when the log has none (every step seeded with zero motion)
+  std::size_t no_odometry = 0;   // 1 when the log has none (every step seeded with the last motion)
   std::size_t odometry_jumps = 0;
   std::size_t bad_scans = 0;     // too few valid beams to match
   std::size_t match_failed = 0;  // little or no overlap, or a correction beyond the bounds
