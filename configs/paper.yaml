@@ -135,7 +135,9 @@ mapping:
     max_range_clear_m: 10.0   # no-return beams clear this far, never prove see-through
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
-    followed_person_radius_m: 0.4  # beams ending this near the tracked target mark nothing
+    followed_person_radius_m: 0.4  # beams ending this near a tracked person (target or other) mark nothing
+    appear_free_log_odds: -1.2  # a hit in a cell free with all 8 neighbours (~4 passes): someone walked in, no mark...
+    appear_persist_scans: 10    # ...unless hit in this many scans without being seen through: a new obstacle
     margin_m: 2.0
 
 # --- planning: Laplace potential (section 5) ---

@@ -64,10 +64,10 @@ void write_map_with_trajectory(const OccupancyGrid& g, const std::vector<Pose2>&
 MapRun run_mapping(const Log& log, const mapping::MappingOptions& opt, mapping::Matcher matcher,
                    const std::string& out_dir) {
   MapRun run;
-  run.trajectory = mapping::build_trajectory(log, matcher, opt, [&log](std::size_t k) { return eval::followed_person_at(log, k); });
+  run.trajectory = mapping::build_trajectory(log, matcher, opt, [&log](std::size_t k) { return eval::tracked_people_at(log, k); });
   mapping::LogOddsMap grid = mapping::LogOddsMap::for_trajectory(run.trajectory.poses, opt.grid);
   for (std::size_t k = 0; k < log.scans.size(); ++k)
-    run.scans_used += grid.integrate(log.scans[k], run.trajectory.poses[k], eval::followed_person_at(log, k)) > 0 ? 1 : 0;
+    run.scans_used += grid.integrate(log.scans[k], run.trajectory.poses[k], eval::tracked_people_at(log, k)) > 0 ? 1 : 0;
   run.moving_cells = grid.moving_cells();
   run.occupied_raw = grid.raw_map().count(Cell::Occupied);
   run.static_map = crop_to_known(grid.static_map());

@@ -22,7 +22,7 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
   }
   out.scans = log.scans.size();
   for (const auto m : matchers) {
-    const mapping::TrajectoryResult t = mapping::build_trajectory(log, m, opt, [&log](std::size_t k) { return followed_person_at(log, k); });
+    const mapping::TrajectoryResult t = mapping::build_trajectory(log, m, opt, [&log](std::size_t k) { return tracked_people_at(log, k); });
     MethodEval e;
     e.name = mapping::matcher_name(m);
     e.rpe1 = relative_pose_error(t.poses, log.reference_poses, 1);

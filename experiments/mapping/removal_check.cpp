@@ -3,11 +3,16 @@
 #include <map>
 #include <set>
 
+#include "experiments/mapping/trajectory_eval.hpp"
+
 namespace tagalong::eval {
 
-std::vector<Eigen::Vector2d> followed_person_at(const Log& log, std::size_t k) {
-  if (k >= log.truth.size() || !log.truth[k].target) return {};
-  return {Eigen::Vector2d(log.truth[k].target->x_m, log.truth[k].target->y_m)};
+std::vector<Eigen::Vector2d> tracked_people_at(const Log& log, std::size_t k) {
+  if (k >= log.truth.size()) return {};
+  std::vector<Eigen::Vector2d> people;
+  if (log.truth[k].target) people.emplace_back(log.truth[k].target->x_m, log.truth[k].target->y_m);
+  for (const auto& p : log.truth[k].others) people.emplace_back(p.x_m, p.y_m);
+  return people;
 }
 
 RemovalCheck check_moving_object_removal(const Log& log, const mapping::OccupancyOptions& opt,
@@ -18,7 +23,10 @@ RemovalCheck check_moving_object_removal(const Log& log, const mapping::Occupanc
   std::vector<Pose2> poses, built;
   for (const auto& t : log.truth) poses.push_back(t.robot_world);
   if (map_poses) {
-    const Pose2 anchor = poses.front() * map_poses->front().inverse();
+    // A map has no frame of its own: register it to the truth by the best
+    // rigid fit of the trajectories (as for ATE); the drift left after that
+    // counts against the figure.
+    const Pose2 anchor = rigid_alignment(*map_poses, poses);
     for (const auto& p : *map_poses) built.push_back(anchor * p);
   } else {
     built = poses;
@@ -28,7 +36,7 @@ RemovalCheck check_moving_object_removal(const Log& log, const mapping::Occupanc
   std::set<std::pair<int, int>> wall;
   for (std::size_t k = 0; k < log.scans.size(); ++k) {
     const LaserScan& s = log.scans[k];
-    m.integrate(s, built[k], followed_person_at(log, k));
+    m.integrate(s, built[k], tracked_people_at(log, k));
     const auto& owner = log.truth[k].beam_owner;
     if (owner.size() != s.size()) continue;
     ++rc.scans;

@@ -22,14 +22,15 @@ struct RemovalCheck {
   double wall_near_fraction() const { return wall_cells ? double(wall_near) / double(wall_cells) : 0.0; }
 };
 
-// Where the followed person is at scan k (robot base frame), as the tracker
-// would report it: on a simulated log the truth stands in for the tracker.
-// Empty when unknown (real logs: the map then relies on subtraction alone).
-std::vector<Eigen::Vector2d> followed_person_at(const Log& log, std::size_t k);
+// Where the tracked people are at scan k (robot base frame): the followed
+// person and the others, as the people tracker would report them; on a
+// simulated log the truth stands in for the tracker. Empty when unknown
+// (real logs: the map then relies on range-data subtraction alone).
+std::vector<Eigen::Vector2d> tracked_people_at(const Log& log, std::size_t k);
 
 // The map is built at the true poses, or at `map_poses` (an estimated
-// trajectory, e.g. our ICP's) when given: those are first anchored to the
-// truth at the first scan, so the estimate's drift counts against the figure.
+// trajectory, e.g. our ICP's) when given: those are first registered to the
+// truth by the best rigid fit (as for ATE), so the estimate's drift counts.
 // The cells a person or the static world was hit in always come from the
 // true poses.
 RemovalCheck check_moving_object_removal(const Log& log, const mapping::OccupancyOptions& opt,

@@ -34,18 +34,34 @@ RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Po
   return s;
 }
 
-double absolute_trajectory_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref) {
+namespace {
+bool positions(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, Eigen::Matrix2Xd& a, Eigen::Matrix2Xd& b) {
   const std::size_t n = std::min(est.size(), ref.size());
-  if (n < 2) return 0.0;
-  Eigen::Matrix2Xd a(2, n), b(2, n);
+  a.resize(2, n);
+  b.resize(2, n);
   for (std::size_t i = 0; i < n; ++i) {
     a.col(i) = est[i].translation();
     b.col(i) = ref[i].translation();
   }
-  if (!a.allFinite() || !b.allFinite()) return NAN;
+  return n >= 2 && a.allFinite() && b.allFinite();
+}
+}  // namespace
+
+Pose2 rigid_alignment(const std::vector<Pose2>& est, const std::vector<Pose2>& ref) {
+  Eigen::Matrix2Xd a, b;
+  if (!positions(est, ref, a, b)) return Pose2();
   const Eigen::Matrix3d T = Eigen::umeyama(a, b, false);
-  const Eigen::Matrix2Xd al = (T.topLeftCorner<2, 2>() * a).colwise() + T.topRightCorner<2, 1>();
-  return std::sqrt((al - b).colwise().squaredNorm().mean());
+  return Pose2(T(0, 2), T(1, 2), std::atan2(T(1, 0), T(0, 0)));
+}
+
+double absolute_trajectory_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref) {
+  Eigen::Matrix2Xd a, b;
+  if (std::min(est.size(), ref.size()) < 2) return 0.0;
+  if (!positions(est, ref, a, b)) return NAN;
+  const Pose2 T = rigid_alignment(est, ref);
+  double s = 0;
+  for (Eigen::Index i = 0; i < a.cols(); ++i) s += (T * Eigen::Vector2d(a.col(i)) - b.col(i)).squaredNorm();
+  return std::sqrt(s / double(a.cols()));
 }
 
 }  // namespace tagalong::eval

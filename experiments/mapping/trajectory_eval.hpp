@@ -21,6 +21,9 @@ RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Po
                              double gross_trans_m = 0.2, double gross_rot_deg = 5.0);
 // RMS position error after aligning est to ref by a rigid motion (Umeyama,
 // no scale); 0 for fewer than 2 poses.
+// The rigid motion T (Umeyama, no scale) that best maps est's positions
+// onto ref's: T * est_i ~ ref_i; identity for fewer than 2 poses.
+Pose2 rigid_alignment(const std::vector<Pose2>& est, const std::vector<Pose2>& ref);
 double absolute_trajectory_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref);
 
 }  // namespace tagalong::eval

@@ -129,3 +129,48 @@ TEST_CASE("A person walking through a made room leaves no trace in the static ma
   REQUIRE(wall_cells.size() > 200);
   CHECK(double(walls_present) >= 0.98 * double(wall_cells.size()));
 }
+
+TEST_CASE("Something standing in open space is not marked until it stays; a wall cell is marked at once") {
+  OccupancyOptions opt;  // 0.05 m cells, open space below -1.2 log-odds, 10 scans to stay
+  LogOddsMap m({0, 0}, {3, 2}, opt);
+  // Rows 19-21 seen through up to x = 2.1 m five times: open space.
+  auto clear_rows = [&](LogOddsMap& g, int times) {
+    for (int k = 0; k < times; ++k)
+      for (double y : {0.975, 1.025, 1.075}) g.integrate(one_beam(2.0f), Pose2(0.125, y, 0.0));
+  };
+  clear_rows(m, 5);
+  const Pose2 robot(0.125, 1.025, 0.0);
+  // A person steps into cell (22, 20): the beam ends there but marks nothing.
+  m.integrate(one_beam(1.0f), robot);
+  CHECK(m.appeared_beams() == 1);
+  CHECK(m.static_map().at(22, 20) != Cell::Occupied);
+  CHECK(m.raw_map().at(22, 20) != Cell::Occupied);
+  // It walks on (seen through), comes back for 8 scans: still not marked.
+  m.integrate(one_beam(2.0f), robot);
+  for (int k = 0; k < 8; ++k) m.integrate(one_beam(1.0f), robot);
+  CHECK(m.static_map().at(22, 20) != Cell::Occupied);
+  const float open_l = m.log_odds(22, 20);
+  CHECK(open_l <= -1.2f);
+  // Staying 10 scans in a row it is a new obstacle and is marked (log-odds
+  // rises by a hit), and after two more hits it is occupied.
+  for (int k = 0; k < 2; ++k) m.integrate(one_beam(1.0f), robot);
+  CHECK(m.log_odds(22, 20) == doctest::Approx(open_l + opt.log_odds_hit));
+  CHECK(m.static_map().at(22, 20) != Cell::Occupied);
+  for (int k = 0; k < 2; ++k) m.integrate(one_beam(1.0f), robot);
+  CHECK(m.static_map().at(22, 20) == Cell::Occupied);
+
+  // The same beam into unseen space (a wall, first seen) is marked at once.
+  LogOddsMap w({0, 0}, {3, 2}, opt);
+  w.integrate(one_beam(1.0f), robot);
+  CHECK(w.static_map().at(22, 20) == Cell::Occupied);
+  CHECK(w.appeared_beams() == 0);
+  // Off: the open-space test is skipped.
+  OccupancyOptions off = opt;
+  off.appear_free_log_odds = 0;
+  LogOddsMap o({0, 0}, {3, 2}, off);
+  clear_rows(o, 5);
+  const float before = o.log_odds(22, 20);
+  o.integrate(one_beam(1.0f), robot);
+  CHECK(o.log_odds(22, 20) == doctest::Approx(before + opt.log_odds_hit));
+  CHECK(o.appeared_beams() == 0);
+}

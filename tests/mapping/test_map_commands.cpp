@@ -77,7 +77,7 @@ TEST_CASE("Simulated paper corridor: no person cell in the static map, wall cell
   // Our ICP's map, with the followed person left out of the match: no
   // person cell either.
   const auto t = mapping::build_trajectory(log, mapping::Matcher::PlIcp, {},
-                                           [&log](std::size_t k) { return eval::followed_person_at(log, k); });
+                                           [&log](std::size_t k) { return eval::tracked_people_at(log, k); });
   const auto on_icp = eval::check_moving_object_removal(log, mapping::OccupancyOptions{}, &t.poses);
   CHECK(on_icp.person_occupied == 0);
 }

@@ -66,6 +66,7 @@ void LogOddsMap::trace(const Eigen::Vector2d& from, const Eigen::Vector2d& to, d
         cs.free_scan = scan_id_;
         cs.l = std::max(float(opt_.log_odds_min), cs.l + float(opt_.log_odds_free));
       }
+      if (cs.appeared > 0 && t_exit < through_until && cs.appear_scan != scan_id_) cs.appeared = 0;  // it left
       if (cs.hits > 0 && t_exit < through_until && cs.through_scan != scan_id_ && cs.hit_scan != scan_id_) {
         cs.through_scan = scan_id_;
         if (cs.through < 65535) ++cs.through;
@@ -121,6 +122,11 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
         // Free space up to the person, nothing about the cells at and behind.
         const double len = std::max(0.0, double(r) - opt_.followed_person_radius_m);
         if (len > 0) clear_only.push_back({o + len * dir, 0.0});
+      } else if (opt_.appear_free_log_odds < 0 && in_open_space(cell_of(end)) && !persists(cell_of(end))) {
+        // Something stands in open space: free up to it, no mark.
+        ++appeared_beams_;
+        const double len = std::max(0.0, double(r) - opt_.resolution_m);
+        if (len > 0) clear_only.push_back({o + len * dir, 0.0});
       } else {
         with_hit.push_back({end, 1.0 - opt_.see_through_margin_m / std::max<double>(r, 1e-3)});
       }
@@ -151,6 +157,26 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
   }
   ++scan_id_;
   return used;
+}
+
+// Counts the scans that hit the open-space cell c (once per scan); true once
+// it has stayed long enough to be a new obstacle.
+bool LogOddsMap::persists(const Eigen::Vector2i& c) {
+  CellState& cs = cells_[idx(c.x(), c.y())];
+  if (cs.appear_scan != scan_id_ && cs.appeared < 65535) {
+    cs.appear_scan = scan_id_;
+    ++cs.appeared;
+  }
+  return cs.appeared >= opt_.appear_persist_scans;
+}
+
+bool LogOddsMap::in_open_space(const Eigen::Vector2i& c) const {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (!in_bounds(c.x() + dx, c.y() + dy)) return false;
+      if (cells_[idx(c.x() + dx, c.y() + dy)].l > opt_.appear_free_log_odds) return false;
+    }
+  return true;
 }
 
 bool LogOddsMap::moving(int ix, int iy) const {

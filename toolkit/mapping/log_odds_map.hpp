@@ -30,10 +30,22 @@ struct OccupancyOptions {
   // and the cell held a moving object. A wall is hit again before pose noise
   // lets this many grazing beams through it.
   int min_see_through = 3;
-  // Beams ending within this distance of the followed person (whose position
-  // the tracker knows) clear up to the person and mark nothing: a person who
-  // stands still until the log ends is never seen through, yet is no wall.
+  // Beams ending within this distance of a tracked person (the followed one
+  // or another; the people tracker knows where) clear up to the person and
+  // mark nothing: a person who stands still until the log ends is never seen
+  // through, yet is no wall.
   double followed_person_radius_m = 0.4;
+  // Moving objects seen arriving: a beam ending in a cell that the map holds
+  // as free with all 8 neighbours (log-odds at or below this; ~4 passes
+  // without a hit) hit something that stands where there was nothing - a
+  // person walking into open space - and marks nothing; a wall's cell has
+  // occupied neighbours along the wall. Catches people seen only once or
+  // standing still, whom no later beam sees through. 0 or above: off.
+  double appear_free_log_odds = -1.2;
+  // ...unless it stays: hit in this many scans (without being seen through
+  // in between) it is a new obstacle (the return way's, a parked cart) and
+  // is marked. A walking person covers a cell for a few scans at 10 Hz.
+  int appear_persist_scans = 10;
   double margin_m = 2.0;           // grid bounds: trajectory box grown by max range + this
 };
 
@@ -65,6 +77,7 @@ class LogOddsMap {
   int see_through(int ix, int iy) const { return cells_[idx(ix, iy)].through; }  // since the last hit
   bool moving(int ix, int iy) const;
   std::size_t moving_cells() const;
+  std::size_t appeared_beams() const { return appeared_beams_; }  // beams that hit open space (not marked)
   int width() const { return width_; }
   int height() const { return height_; }
   const OccupancyOptions& options() const { return opt_; }
@@ -72,8 +85,8 @@ class LogOddsMap {
  private:
   struct CellState {
     float l = 0;
-    std::uint16_t hits = 0, through = 0;
-    std::int32_t hit_scan = -1, free_scan = -1, through_scan = -1;
+    std::uint16_t hits = 0, through = 0, appeared = 0;
+    std::int32_t hit_scan = -1, free_scan = -1, through_scan = -1, appear_scan = -1;
   };
   std::size_t idx(int ix, int iy) const { return std::size_t(iy) * width_ + ix; }
   void trace(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double through_until);
@@ -84,6 +97,9 @@ class LogOddsMap {
   int width_ = 0, height_ = 0;
   std::vector<CellState> cells_;
   std::int32_t scan_id_ = 0;
+  std::size_t appeared_beams_ = 0;
+  bool in_open_space(const Eigen::Vector2i& c) const;
+  bool persists(const Eigen::Vector2i& c);
 };
 
 }  // namespace tagalong::mapping

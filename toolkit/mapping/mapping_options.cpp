@@ -61,7 +61,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   const ConfigReader g = c.child("grid");
   g.allow_only({"resolution_m", "log_odds_hit", "log_odds_free", "log_odds_min", "log_odds_max", "occupied_above",
                 "free_below", "max_map_range_m", "max_range_clear_m", "see_through_margin_m", "min_see_through",
-                "followed_person_radius_m",
+                "followed_person_radius_m", "appear_free_log_odds", "appear_persist_scans",
                 "margin_m"});
   g.get("resolution_m", o.grid.resolution_m);
   g.get("log_odds_hit", o.grid.log_odds_hit);
@@ -75,6 +75,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   g.get("see_through_margin_m", o.grid.see_through_margin_m);
   g.get("min_see_through", o.grid.min_see_through);
   g.get("followed_person_radius_m", o.grid.followed_person_radius_m);
+  g.get("appear_free_log_odds", o.grid.appear_free_log_odds);
   g.get("margin_m", o.grid.margin_m);
   if (!(o.grid.resolution_m > 0)) g.fail("resolution_m", "must be positive");
   return o;

@@ -77,7 +77,7 @@ LaserScan without_people(const LaserScan& scan, const std::vector<Eigen::Vector2
 }  // namespace
 
 TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt,
-                                  const PeopleAt& followed_person) {
+                                  const PeopleAt& tracked_people) {
   TrajectoryResult res;
   res.matcher = matcher;
   const std::size_t n = log.scans.size();
@@ -94,7 +94,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
     long iters = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const double t0 = thread_cpu_ms();
-      const std::vector<Eigen::Vector2d> people = followed_person ? followed_person(k) : std::vector<Eigen::Vector2d>{};
+      const std::vector<Eigen::Vector2d> people = tracked_people ? tracked_people(k) : std::vector<Eigen::Vector2d>{};
       ScanPoints cur = people.empty() ? prepare_scan(log.scans[k], opt.points)
                                       : prepare_scan(without_people(log.scans[k], people, opt.grid.followed_person_radius_m),
                                                      opt.points);

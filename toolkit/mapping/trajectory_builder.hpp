@@ -54,12 +54,12 @@ std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt
 
 // Poses start at the log's first odometry pose (else the origin) so that the
 // trajectory lies in the odometry frame.
-// `followed_person(k)`, when given, says where the followed person is at scan
-// k (robot base frame; the tracker knows): beams ending within
-// opt.grid.followed_person_radius_m of it are left out of the match, or the
-// person walking ahead would pull the pose along with them.
+// `tracked_people(k)`, when given, says where the tracked people (the
+// followed person and others) are at scan k (robot base frame; the tracker
+// knows): beams ending within opt.grid.followed_person_radius_m of one are
+// left out of the match, or people walking along would pull the pose along.
 using PeopleAt = std::function<std::vector<Eigen::Vector2d>(std::size_t)>;
 TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt = {},
-                                  const PeopleAt& followed_person = {});
+                                  const PeopleAt& tracked_people = {});
 
 }  // namespace tagalong::mapping
