@@ -147,5 +147,6 @@ planning:
   threads: 0
   step_cells: 0.5             # gradient-descent step, cells (our choice)
   resolve_budget_per_cell: 10.0  # work-list re-solve (direct / red_black_sor) gives up (full solve) after this many updates per free cell
-  newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-8 are needed)
-  newton_linear_rel: 1.0e-3   # multigrid: each Newton step's BiCGStab stops at this relative residual (our choice, tuned for speed)
+  newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-12 are needed)
+  newton_linear_rel: 1.0e-3   # multigrid: a Newton step that is redone (it blew the residual up) is solved to this relative residual
+  newton_linear_iterations: 1 # multigrid: BiCGStab iterations per Newton step otherwise (inexact Newton; our choice, tuned for speed)

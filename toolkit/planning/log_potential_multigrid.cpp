@@ -1,6 +1,6 @@
 // The fast solver: Newton's method on the log-space equation, each Newton
 // step solved by BiCGStab preconditioned with an aggregation multigrid
-// V-cycle.
+// K-cycle.
 //
 // Why this keeps the log-space property: we never form psi. The equation is
 //     F_x(U) = U_x - ln 4 + ln sum_{n ~ x} exp(-U_n) = 0
@@ -25,10 +25,23 @@
 // (then of 2x2 blocks of aggregates, and so on), so one-cell walls and
 // corridors are respected at every level. The coarse operators are Galerkin
 // products R J P with piecewise-constant P and R = P^T: one O(nnz) scatter per
-// level and Newton step, through an index map built once per map. Smoother:
-// forward / backward Gauss-Seidel; W-cycle; BiCGStab around it (plain
-// aggregation is a weak cycle on its own). Everything is sequential, so the result does
-// not depend on the thread count.
+// level and Newton step, through an index map built once per map. Piecewise
+// constants are the right coarse space in log space: J's rows sum to zero
+// away from the goal (adding a constant to U changes no Gauss-Seidel value),
+// so constants are J's near-null vectors on every aggregate, and every coarse
+// level stays a (weakly diagonally dominant) M-matrix. Smoother: forward /
+// backward Gauss-Seidel in the order of increasing U (downstream of the goal,
+// which along corridors nearly solves the one-sided coupling in one pass).
+// Cycle: a K-cycle (Notay and Vassilevski 2008): on each coarse level two
+// cycles combined by a minimal-residual step, which keeps plain aggregation's
+// convergence independent of the number of levels. It replaced session 2's
+// W-cycle, which stalled on mazes (MovingAI maze512-1-0: 53 BiCGStab
+// iterations with the V-cycle fallback, 4 with the K-cycle). BiCGStab around
+// it; inexact Newton with one BiCGStab iteration per step (more, cheaper
+// steps beat fewer accurate ones). The finest level's products, the
+// evaluation of F and BiCGStab's vector work run on OpenMP threads; dot
+// products are summed in fixed blocks in a fixed order, so the result does not
+// depend on the thread count. Gauss-Seidel stays sequential (its order is the point).
 //
 // The hierarchy is kept with the potential (LogPotential::solver_cache), so a
 // re-solve after new obstacles reuses it: blocked or cut-off cells become
@@ -40,7 +53,10 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <omp.h>
 #include <queue>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/error.hpp"
 #include "planning/log_potential.hpp"
@@ -58,12 +74,35 @@ struct Level {
   std::vector<int> agg;             // node -> node of the next level
   std::vector<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
   std::vector<int> bx, by;          // block coordinates at this level
-  std::vector<double> x, b, r, y;   // scratch
+  std::vector<double> x, b, r, y, w1, v2, w2;   // scratch
 };
 
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
+// TAGALONG_MG_TRACE=1 in the environment prints each Newton step to stderr.
+bool trace_enabled() {
+  static const bool on = std::getenv("TAGALONG_MG_TRACE") != nullptr;
+  return on;
+}
+
+// Parallel loops only pay on the finer levels.
+constexpr int kParallelRows = 16384;
+
+// Dot product in fixed blocks summed in a fixed order, so the result (and the
+// whole solve) is bit-for-bit the same for any thread count.
+double dot(const std::vector<double>& a, const std::vector<double>& b, int threads) {
+  constexpr int kBlock = 4096;
+  const int n = int(a.size()), nb = (n + kBlock - 1) / kBlock;
+  double part[1024];
+  std::vector<double> big;
+  double* parts = part;
+  if (nb > 1024) big.resize(nb), parts = big.data();
+#pragma omp parallel for num_threads(threads) schedule(static) if (n > kParallelRows)
+  for (int k = 0; k < nb; ++k) {
+    double s = 0;
+    for (int i = k * kBlock, e = std::min(n, (k + 1) * kBlock); i < e; ++i) s += a[i] * b[i];
+    parts[k] = s;
+  }
   double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  for (int k = 0; k < nb; ++k) s += parts[k];
   return s;
 }
 
@@ -96,30 +135,38 @@ Level coarsen(Level& f) {
     }
     f.agg[i] = id_of_root[r];
   }
-  std::vector<std::vector<int>> cols(c.n);
-  for (int i = 0; i < f.n; ++i)
-    for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) cols[f.agg[i]].push_back(f.agg[f.col[p]]);
-  c.ptr.assign(c.n + 1, 0);
-  for (int I = 0; I < c.n; ++I) {
-    auto& v = cols[I];
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    c.ptr[I + 1] = c.ptr[I] + int(v.size());
+  // Children of each aggregate (a counting sort), then each aggregate's
+  // coarse neighbours from its children's rows: a handful per aggregate, so a
+  // small sorted buffer per row keeps this linear in nnz.
+  std::vector<int> cptr(c.n + 1, 0), child(f.n);
+  for (int i = 0; i < f.n; ++i) ++cptr[f.agg[i] + 1];
+  for (int I = 0; I < c.n; ++I) cptr[I + 1] += cptr[I];
+  {
+    std::vector<int> fill(cptr.begin(), cptr.end() - 1);
+    for (int i = 0; i < f.n; ++i) child[fill[f.agg[i]]++] = i;
   }
-  c.col.reserve(c.ptr[c.n]);
+  c.ptr.assign(c.n + 1, 0);
   c.diag.assign(c.n, -1);
-  for (int I = 0; I < c.n; ++I)
-    for (int J : cols[I]) {
+  c.col.reserve(f.col.size() / 2);
+  f.cmap.resize(f.col.size());
+  std::vector<int> buf;
+  for (int I = 0; I < c.n; ++I) {
+    buf.clear();
+    for (int q = cptr[I]; q < cptr[I + 1]; ++q)
+      for (int p = f.ptr[child[q]]; p < f.ptr[child[q] + 1]; ++p) buf.push_back(f.agg[f.col[p]]);
+    std::sort(buf.begin(), buf.end());
+    buf.erase(std::unique(buf.begin(), buf.end()), buf.end());
+    const int base = int(c.col.size());
+    for (int J : buf) {
       if (J == I) c.diag[I] = int(c.col.size());
       c.col.push_back(J);
     }
-  c.val.assign(c.col.size(), 0.0);
-  f.cmap.resize(f.col.size());
-  for (int i = 0; i < f.n; ++i) {
-    const int I = f.agg[i];
-    const auto b = c.col.begin() + c.ptr[I], e = c.col.begin() + c.ptr[I + 1];
-    for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) f.cmap[p] = int(std::lower_bound(b, e, f.agg[f.col[p]]) - c.col.begin());
+    c.ptr[I + 1] = int(c.col.size());
+    for (int q = cptr[I]; q < cptr[I + 1]; ++q)
+      for (int p = f.ptr[child[q]]; p < f.ptr[child[q] + 1]; ++p)
+        f.cmap[p] = base + int(std::lower_bound(buf.begin(), buf.end(), f.agg[f.col[p]]) - buf.begin());
   }
+  c.val.assign(c.col.size(), 0.0);
   return c;
 }
 
@@ -133,7 +180,8 @@ void gauss_seidel(Level& L, bool forward) {
   }
 }
 
-void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
+void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y, int threads) {
+#pragma omp parallel for num_threads(threads) schedule(static) if (L.n > kParallelRows)
   for (int i = 0; i < L.n; ++i) {
     double s = 0;
     for (int p = L.ptr[i]; p < L.ptr[i + 1]; ++p) s += L.val[p] * x[L.col[p]];
@@ -155,14 +203,12 @@ struct MultigridCache : SolverCache {
   std::vector<Level> levels;
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta;
-  // W-cycle: plain aggregation's coarse corrections are too weak in a
-  // V-cycle; a second coarse cycle per level cut BiCGStab's iterations 3-4x
-  // on MovingAI maps (48 -> 17 on 8room_000) for about twice a V-cycle's work.
-  // On some maps (MovingAI maze512-1-0 with some goals) the W-cycle's second
-  // coarse pass amplifies and BiCGStab stalls; the solver then drops to the
-  // V-cycle for good (see newton()).
-  int cycle_index = 2;
   bool converged = false;  // did the last solve_step reach its tolerance
+  int threads = 1;
+  // BiCGStab's vectors and Newton's saved step, allocated once per map: fresh
+  // large allocations are fresh pages, and page faults cost more than the
+  // arithmetic on this kind of machine.
+  std::vector<double> r_, rhat_, p_, v_, ph_, s_, sh_, t_, saved;
 
   void build(const FreeMask& mask, std::size_t goal_cell, const std::vector<int>& order) {
     width = mask.width;
@@ -210,15 +256,17 @@ struct MultigridCache : SolverCache {
     // goal, so growing blocks always end in a few nodes).
     constexpr int kCoarsest = 120;
     while (levels.back().n > kCoarsest && levels.size() < 40) levels.push_back(coarsen(levels.back()));
-    for (auto& lv : levels) lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0);
+    for (auto& lv : levels) lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0);
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
+    for (auto* v : {&r_, &rhat_, &p_, &v_, &ph_, &s_, &sh_, &t_, &saved}) v->assign(n, 0.0);
   }
 
   // F and the Jacobian's fine-level values at U; returns max |F| over active unknowns.
   double evaluate(const std::vector<double>& u) {
     Level& L = levels[0];
     double worst = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : worst) if (L.n > kParallelRows)
     for (int k = 0; k < L.n; ++k) {
       L.val[L.diag[k]] = 1.0;
       if (!active[k]) {
@@ -276,20 +324,40 @@ struct MultigridCache : SolverCache {
     }
     std::fill(L.x.begin(), L.x.end(), 0.0);
     gauss_seidel(L, true);
-    spmv(L, L.x, L.r);
+    spmv(L, L.x, L.r, threads);
     Level& C = levels[l + 1];
     std::fill(C.b.begin(), C.b.end(), 0.0);
     for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - L.r[i];
-    vcycle(l + 1);
-    if (cycle_index > 1 && l + 2 < levels.size()) {
-      // W-cycle: a second coarse cycle on the coarse residual.
-      spmv(C, C.x, C.r);
-      for (int i = 0; i < C.n; ++i) C.y[i] = C.x[i], C.b[i] -= C.r[i];
-      vcycle(l + 1);
-      for (int i = 0; i < C.n; ++i) C.x[i] += C.y[i];
-    }
+    if (l + 2 < levels.size()) kcycle(l + 1);
+    else vcycle(l + 1);  // the coarsest level: an exact solve
     for (int i = 0; i < L.n; ++i) L.x[i] += C.x[L.agg[i]];
     gauss_seidel(L, false);
+  }
+
+  // K-cycle on level c (Notay and Vassilevski): two coarse cycles
+  // accelerated by a minimal-residual (GCR) combination, on C.b into C.x.
+  void kcycle(std::size_t c) {
+    Level& C = levels[c];
+    auto dotc = [&](const std::vector<double>& a, const std::vector<double>& b) { return planning::dot(a, b, threads); };
+    const std::vector<double> b0 = C.b;
+    vcycle(c);
+    C.y = C.x;                    // v1
+    spmv(C, C.y, C.w1, threads);  // w1 = A v1
+    const double w11 = dotc(C.w1, C.w1);
+    if (!(w11 > 0)) return;
+    const double a1 = dotc(C.w1, b0) / w11;
+    for (int i = 0; i < C.n; ++i) C.b[i] = b0[i] - a1 * C.w1[i];  // r1
+    {
+      vcycle(c);
+      C.v2 = C.x;
+      spmv(C, C.v2, C.w2, threads);
+      const double beta = dotc(C.w2, C.w1) / w11;
+      for (int i = 0; i < C.n; ++i) C.w2[i] -= beta * C.w1[i], C.v2[i] -= beta * C.y[i];
+      const double w22 = dotc(C.w2, C.w2);
+      const double a2 = w22 > 0 ? dotc(C.w2, C.b) / w22 : 0.0;
+      for (int i = 0; i < C.n; ++i) C.x[i] = a1 * C.y[i] + a2 * C.v2[i];
+    }
+    C.b = b0;
   }
 
   void precondition(const std::vector<double>& in, std::vector<double>& out) {
@@ -301,10 +369,11 @@ struct MultigridCache : SolverCache {
   // BiCGStab, right preconditioned, for J delta = -F to relative residual `rel`.
   int solve_step(double rel, int max_it) {
     const int n = levels[0].n;
-    std::vector<double> r(n), rhat, p(n, 0.0), v(n, 0.0), ph(n), s(n), sh(n), t(n);
-    for (int i = 0; i < n; ++i) r[i] = -F[i];
-    std::fill(delta.begin(), delta.end(), 0.0);
-    rhat = r;
+    auto &r = r_, &rhat = rhat_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = sh_, &t = t_;
+    const bool par = n > kParallelRows;
+    auto dot = [&](const std::vector<double>& a, const std::vector<double>& b) { return planning::dot(a, b, threads); };
+#pragma omp parallel for num_threads(threads) schedule(static) if (par)
+    for (int i = 0; i < n; ++i) r[i] = rhat[i] = -F[i], p[i] = v[i] = delta[i] = 0.0;
     const double bnorm = std::sqrt(dot(r, r));
     converged = true;
     if (bnorm == 0) return 0;
@@ -317,10 +386,12 @@ struct MultigridCache : SolverCache {
       if (rho1 == 0) break;
       const double beta = (rho1 / rho) * (alpha / omega);
       rho = rho1;
+#pragma omp parallel for num_threads(threads) schedule(static) if (par)
       for (int i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
       precondition(p, ph);
-      spmv(levels[0], ph, v);
+      spmv(levels[0], ph, v, threads);
       alpha = rho / dot(rhat, v);
+#pragma omp parallel for num_threads(threads) schedule(static) if (par)
       for (int i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
       if (std::sqrt(dot(s, s)) <= rel * bnorm) {
         for (int i = 0; i < n; ++i) delta[i] += alpha * ph[i];
@@ -328,9 +399,10 @@ struct MultigridCache : SolverCache {
         break;
       }
       precondition(s, sh);
-      spmv(levels[0], sh, t);
+      spmv(levels[0], sh, t, threads);
       const double tt = dot(t, t);
       omega = tt > 0 ? dot(t, s) / tt : 0.0;
+#pragma omp parallel for num_threads(threads) schedule(static) if (par)
       for (int i = 0; i < n; ++i) {
         delta[i] += alpha * ph[i] + omega * sh[i];
         r[i] = s[i] - omega * t[i];
@@ -352,7 +424,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
   long linear = 0;
   int steps = 0;
   double res = mg.evaluate(pot.u);
-  std::vector<double> saved;
+  std::vector<double>& saved = mg.saved;
   bool accurate = false;  // after a rejected step: solve the next one to the full linear tolerance
   while (res > opts.residual_tol) {
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
@@ -363,14 +435,10 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     // linear solve, limits the step, so the linear tolerance follows the
     // residual (Eisenstat and Walker's idea, in its simplest form). A loose
     // solve can give a wild step; such a step is undone and redone accurately.
-    const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.1 * res, opts.newton_linear_rel, 0.1);
-    int its = mg.solve_step(rel, mg.cycle_index > 1 ? 25 : 300);
-    if (!mg.converged && mg.cycle_index > 1) {
-      mg.cycle_index = 1;
-      its += mg.solve_step(rel, 300);
-    }
+    const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.5 * res, opts.newton_linear_rel, 0.5);
+    const int its = mg.solve_step(rel, accurate ? 300 : std::max(1, opts.newton_linear_iterations));
     linear += its;
-    saved.resize(mg.cell_of.size());
+    if (trace_enabled()) std::fprintf(stderr, "multigrid: Newton step %d from residual %.3g, %d BiCGStab its\n", steps, res, its);
     for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
       if (mg.active[k]) {
         double& u = pot.u[mg.cell_of[k]];
@@ -428,30 +496,51 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
     return ubar - std::log(ratio);
   };
   std::vector<int> order;
+  order.reserve(mask.count_free());
   std::vector<double> tentative(pot.u.size(), kInf);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  heap.emplace(0.0, int(gi));
+  // A bucket queue (Dial's algorithm) instead of a binary heap: the order
+  // only has to be increasing to within a bucket width for the guess to be
+  // consistent, and it is several times cheaper. Keys below the current
+  // bucket (a new valued neighbour can lower a guess) go into the current one.
+  constexpr double kBucketWidth = 0.05;
+  std::vector<int> head, next, item;  // bucket -> first entry; entry -> next entry, cell
+  auto push = [&](double t, int c, std::size_t cur) {
+    const std::size_t b = std::max(cur, std::size_t(t / kBucketWidth));
+    if (b >= head.size()) head.resize(b + 1 + head.size() / 2, -1);
+    next.push_back(head[b]);
+    item.push_back(c);
+    head[b] = int(item.size()) - 1;
+  };
+  push(0.0, int(gi), 0);
   tentative[gi] = 0;
   pot.u[gi] = kInf;
-  while (!heap.empty()) {
-    const auto [t, c] = heap.top();
-    heap.pop();
-    if (pot.u[c] < kInf || t != tentative[c]) continue;  // valued already, or a stale entry
-    pot.u[c] = t;
-    order.push_back(c);
-    const int ix = c % w, iy = c / w;
-    for (auto& q : d) {
-      const int jx = ix + q[0], jy = iy + q[1];
-      if (!mask.is_free(jx, jy)) continue;
-      const int j = jy * w + jx;
-      if (pot.u[j] < kInf) continue;
-      tentative[j] = guess(j);
-      heap.emplace(tentative[j], j);
+  for (std::size_t cur = 0; cur < head.size(); ++cur) {
+    while (head[cur] >= 0) {
+      const int e = head[cur];
+      head[cur] = next[e];
+      const int c = item[e];
+      if (pot.u[c] < kInf) continue;  // valued already (an older entry)
+      pot.u[c] = tentative[c];
+      order.push_back(c);
+      const int ix = c % w, iy = c / w;
+      for (auto& q : d) {
+        const int jx = ix + q[0], jy = iy + q[1];
+        if (!mask.is_free(jx, jy)) continue;
+        const int j = jy * w + jx;
+        if (pot.u[j] < kInf) continue;
+        tentative[j] = guess(j);
+        push(tentative[j], j, cur);
+      }
     }
   }
   auto mg = std::make_shared<MultigridCache>();
+  const double t_guess = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  mg->threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
   mg->build(mask, gi, order);
+  if (trace_enabled())
+    std::fprintf(stderr, "multigrid: guess %.1f ms, hierarchy %.1f ms, %zu levels\n", t_guess,
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() - t_guess,
+                 mg->levels.size());
   SolveStats st;
   st.solver = "multigrid";
   st.unknowns = mg->cell_of.size();
@@ -503,6 +592,7 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
     unknowns += mg->active[k];
   }
   st.unknowns = unknowns;
+  mg->threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
   newton(*mg, opts, pot, st);
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return st;

@@ -5,7 +5,7 @@ namespace tagalong::planning {
 PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   cfg.allow_only({"robot_radius_m", "unknown_is_obstacle", "solver", "residual_tol", "max_sweeps",
                   "sor_omega", "threads", "step_cells", "resolve_budget_per_cell",
-                  "newton_max_steps", "newton_linear_rel"});
+                  "newton_max_steps", "newton_linear_rel", "newton_linear_iterations"});
   PlanningOptions o;
   cfg.get("robot_radius_m", o.robot_radius_m);
   cfg.get("unknown_is_obstacle", o.unknown_is_obstacle);
@@ -22,6 +22,7 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   cfg.get("resolve_budget_per_cell", o.resolve_budget_per_cell);
   cfg.get("newton_max_steps", o.newton_max_steps);
   cfg.get("newton_linear_rel", o.newton_linear_rel);
+  cfg.get("newton_linear_iterations", o.newton_linear_iterations);
   if (!(o.robot_radius_m >= 0)) cfg.fail("robot_radius_m", "must be >= 0");
   if (!(o.residual_tol > 0 && o.residual_tol < 1)) cfg.fail("residual_tol", "must be in (0, 1)");
   if (o.max_sweeps < 1) cfg.fail("max_sweeps", "must be >= 1");
@@ -30,6 +31,7 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   if (!(o.resolve_budget_per_cell > 0)) cfg.fail("resolve_budget_per_cell", "must be > 0");
   if (o.newton_max_steps < 1) cfg.fail("newton_max_steps", "must be >= 1");
   if (!(o.newton_linear_rel > 0 && o.newton_linear_rel < 1)) cfg.fail("newton_linear_rel", "must be in (0, 1)");
+  if (o.newton_linear_iterations < 1) cfg.fail("newton_linear_iterations", "must be >= 1");
   return o;
 }
 

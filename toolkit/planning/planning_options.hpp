@@ -30,6 +30,9 @@ struct PlanningOptions {
   // each step's linear solve stops at this relative residual.
   int newton_max_steps = 60;
   double newton_linear_rel = 1e-3;
+  // BiCGStab iterations per Newton step (inexact Newton: with the K-cycle one
+  // is cheaper overall than solving each step accurately).
+  int newton_linear_iterations = 1;
 
   static PlanningOptions from_yaml(const ConfigReader& cfg);
 };
