@@ -5,8 +5,61 @@
 
 #include "core/error.hpp"
 #include "experiments/mapping/removal_check.hpp"
+#include "mapping/pcl_icp.hpp"
+#include "mapping/scan_score.hpp"
 
 namespace tagalong::eval {
+
+namespace {
+bool gross(const Pose2& e) { return e.translation().norm() > 0.2 || std::abs(e.theta_rad) > 5.0 * M_PI / 180.0; }
+
+void find_reference_suspects(const Log& log, const mapping::MappingOptions& opt, LogEval& out) {
+  const MethodEval* icp = nullptr;
+  const MethodEval* pcl = nullptr;
+  for (const auto& m : out.methods) {
+    if (m.name == "icp") icp = &m;
+    if (m.name == "pcl_icp") pcl = &m;
+  }
+  if (!icp || !opt.pcl_icp.available()) return;
+  const auto& ref = log.reference_poses;
+  std::vector<std::uint8_t> skip(ref.size(), 0);
+  mapping::TrajectoryWarnings w;
+  std::vector<std::string> msgs;
+  const std::vector<Pose2> odo = mapping::odometry_increments(log, opt, w, msgs);
+  for (std::size_t k = 1; k < ref.size() && k < icp->poses.size(); ++k) {
+    const Pose2 rm = ref[k - 1].between(ref[k]);
+    const Pose2 um = icp->poses[k - 1].between(icp->poses[k]);
+    if (!gross(rm.inverse() * um)) continue;
+    const mapping::ScanPoints a = mapping::prepare_scan(log.scans[k - 1], opt.points);
+    const mapping::ScanPoints b = mapping::prepare_scan(log.scans[k], opt.points);
+    Pose2 pm;
+    if (pcl) {
+      pm = pcl->poses[k - 1].between(pcl->poses[k]);
+    } else {
+      const auto r = mapping::match_pcl_icp(a, b, odo[k], opt.pcl_icp);
+      if (!r.ok) continue;
+      pm = r.motion;
+    }
+    if (gross(um.inverse() * pm)) continue;
+    const mapping::ScanScoreField f(a);
+    if (f.score(b, um) < f.score(b, rm) + 0.1) continue;
+    skip[k] = 1;
+    out.reference_suspect.push_back(k);
+    // The reference's pose k alone is off when our two-step motion k-1 ->
+    // k+1 agrees with the reference's: then the next pair is its error too.
+    if (k + 1 < ref.size() && k + 1 < icp->poses.size()) {
+      const Pose2 two = ref[k - 1].between(ref[k + 1]).inverse() * icp->poses[k - 1].between(icp->poses[k + 1]);
+      const Pose2 next = ref[k].between(ref[k + 1]).inverse() * icp->poses[k].between(icp->poses[k + 1]);
+      if (!gross(two) && gross(next)) {
+        skip[k + 1] = 1;
+        out.reference_suspect.push_back(k + 1);
+        ++k;
+      }
+    }
+  }
+  out.icp_rpe1_reference_consistent = relative_pose_error(icp->poses, ref, 1, 0.2, 5.0, &skip);
+}
+}  // namespace
 
 LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
                      const std::vector<mapping::Matcher>& matchers) {
@@ -35,6 +88,7 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
     e.reports = t.reports;
     out.methods.push_back(e);
   }
+  find_reference_suspects(log, opt, out);
   return out;
 }
 

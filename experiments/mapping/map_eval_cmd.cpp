@@ -85,6 +85,21 @@ int run_map_eval(const MapEvalOptions& o) {
                     m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
                     m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg, m.iterations_mean);
     }
+    if (!le.reference_suspect.empty() || le.icp_rpe1_reference_consistent.pairs > 0) {
+      const auto& c = le.icp_rpe1_reference_consistent;
+      jl["reference_suspect_pairs"] = le.reference_suspect;
+      jl["icp_reference_consistent"] = {{"pairs", c.pairs},
+                                        {"rpe1_trans_m", c.trans_mean_m},
+                                        {"rpe1_rot_deg", c.rot_mean_deg},
+                                        {"gross_fraction", c.gross_fraction}};
+      if (!o.json) {
+        std::string ks;
+        for (const auto k : le.reference_suspect) ks += (ks.empty() ? "" : " ") + std::to_string(k);
+        std::printf("reference contradicted by the scans at %zu pairs [%s] (our ICP and PCL's agree, both grossly off the "
+                    "reference, scans overlay clearly better at ours); icp without them: %.4f m, %.3f deg, gross %.2f %%\n",
+                    le.reference_suspect.size(), ks.c_str(), c.trans_mean_m, c.rot_mean_deg, 100.0 * c.gross_fraction);
+      }
+    }
     for (const auto& [name, rc] : removal) {
       jl["moving_objects"][name] = {{"person_cells", rc.person_cells},
                                     {"person_occupied", rc.person_occupied},

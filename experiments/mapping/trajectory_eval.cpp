@@ -7,12 +7,13 @@
 namespace tagalong::eval {
 
 RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t delta,
-                             double gross_trans_m, double gross_rot_deg) {
+                             double gross_trans_m, double gross_rot_deg, const std::vector<std::uint8_t>* skip) {
   RpeStats s;
   const std::size_t n = std::min(est.size(), ref.size());
   if (delta == 0 || n <= delta) return s;
   std::size_t gross = 0;
   for (std::size_t i = 0; i + delta < n; ++i) {
+    if (skip && i + delta < skip->size() && (*skip)[i + delta]) continue;
     const Pose2 e = ref[i].between(ref[i + delta]).inverse() * est[i].between(est[i + delta]);
     const double t = e.translation().norm();
     const double r = std::abs(e.theta_rad) * 180.0 / M_PI;

@@ -2,6 +2,7 @@
 // Trajectory errors against a reference (the corrected Radish poses):
 // relative pose error over scan pairs `delta` apart and absolute trajectory
 // error after the best rigid 2-D alignment.
+#include <cstdint>
 #include <vector>
 
 #include "core/pose2.hpp"
@@ -16,9 +17,11 @@ struct RpeStats {
 };
 
 // Pairs (i, i+delta) over the common length; the error of pair i is
-// (ref_i^-1 ref_{i+delta})^-1 (est_i^-1 est_{i+delta}).
+// (ref_i^-1 ref_{i+delta})^-1 (est_i^-1 est_{i+delta}). Pairs whose end
+// index j has skip[j] set are left out.
 RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t delta,
-                             double gross_trans_m = 0.2, double gross_rot_deg = 5.0);
+                             double gross_trans_m = 0.2, double gross_rot_deg = 5.0,
+                             const std::vector<std::uint8_t>* skip = nullptr);
 // RMS position error after aligning est to ref by a rigid motion (Umeyama,
 // no scale); 0 for fewer than 2 poses.
 // The rigid motion T (Umeyama, no scale) that best maps est's positions

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include "experiments/mapping/made_scene.hpp"
+#include "experiments/mapping/map_eval.hpp"
 #include "experiments/mapping/removal_check.hpp"
 #include "experiments/sim/scenario.hpp"
 #include "experiments/sim/simulator.hpp"
@@ -80,4 +81,23 @@ TEST_CASE("Simulated paper corridor: no person cell in the static map, wall cell
                                            [&log](std::size_t k) { return eval::tracked_people_at(log, k); });
   const auto on_icp = eval::check_moving_object_removal(log, mapping::OccupancyOptions{}, &t.poses);
   CHECK(on_icp.person_occupied == 0);
+}
+
+TEST_CASE("map-eval tells a reference pose that contradicts the scans from our errors") {
+  Log log = scene::made_outward_log(25, 2);
+  REQUIRE(log.reference_poses.size() == log.scans.size());
+  const mapping::MappingOptions opt;
+  if (!opt.pcl_icp.available()) return;  // the test needs the independent matcher
+  const auto clean = eval::evaluate_log(log, opt, {mapping::Matcher::Odometry, mapping::Matcher::PlIcp});
+  CHECK(clean.reference_suspect.empty());
+  // The reference's pose of scan 10 turned by 15 deg: pairs 10 and 11 now
+  // disagree with the scans, and only they are left out.
+  log.reference_poses[10].theta_rad += 15.0 * M_PI / 180.0;
+  const auto bad = eval::evaluate_log(log, opt, {mapping::Matcher::Odometry, mapping::Matcher::PlIcp});
+  REQUIRE(bad.reference_suspect.size() == 2);
+  CHECK(bad.reference_suspect[0] == 10);
+  CHECK(bad.reference_suspect[1] == 11);
+  CHECK(bad.methods[1].rpe1.gross_fraction > 0);
+  CHECK(bad.icp_rpe1_reference_consistent.gross_fraction == 0);
+  CHECK(bad.icp_rpe1_reference_consistent.pairs == bad.methods[1].rpe1.pairs - 2);
 }
