@@ -128,6 +128,11 @@ mapping:
     hypothesis_rot_step_deg: 10.0
     hypothesis_rot_count: 2
     hypothesis_early_stop: true  # +-20 deg only when +-10 found nothing good (time)
+    hypothesis_by_score: true    # rotation hypotheses chosen by the correlative score, not the inlier count (fhw)
+    score_sigma_m: 0.05       # correlative score: Gaussian kernel around the reference points...
+    score_resolution_m: 0.05  # ...rasterised into a lookup table of this cell
+    score_max_range_m: 15.0
+    degenerate_score_margin: -1.0  # off: keeping a corridor slide that scores better made aces worse
     degenerate_ratio: 0.02    # corridor test: eigenvalue share of the largest
   pcl_icp:                    # baseline: PCL point-to-point ICP, 2-D estimation
     max_iterations: 50
@@ -146,7 +151,9 @@ mapping:
     max_range_clear_m: 10.0   # no-return beams clear this far, never prove see-through
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
-    followed_person_radius_m: 0.4  # beams ending this near the tracked target mark nothing
+    followed_person_radius_m: 0.4  # beams ending this near a tracked person (target or other) mark nothing
+    appear_free_log_odds: -1.2  # a hit in a cell free with all 8 neighbours (~4 passes): someone walked in, no mark...
+    appear_persist_scans: 10    # ...unless hit in this many scans without being seen through: a new obstacle
     margin_m: 2.0
 
 # --- planning: Laplace potential (section 5) ---
@@ -163,5 +170,6 @@ planning:
   threads: 0
   step_cells: 0.5             # gradient-descent step, cells (our choice)
   resolve_budget_per_cell: 10.0  # work-list re-solve (direct / red_black_sor) gives up (full solve) after this many updates per free cell
-  newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-8 are needed)
-  newton_linear_rel: 1.0e-3   # multigrid: each Newton step's BiCGStab stops at this relative residual (our choice, tuned for speed)
+  newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-12 are needed)
+  newton_linear_rel: 1.0e-3   # multigrid: a Newton step that is redone (it blew the residual up) is solved to this relative residual
+  newton_linear_iterations: 1 # multigrid: BiCGStab iterations per Newton step otherwise (inexact Newton; our choice, tuned for speed)

@@ -17,7 +17,7 @@ enum class Matcher { Odometry, PlIcp, PclIcp };
 const char* matcher_name(Matcher m);  // "odometry", "icp", "pcl_icp"
 
 struct TrajectoryWarnings {
-  std::size_t no_odometry = 0;   // 1 when the log has none (every step seeded with zero motion)
+  std::size_t no_odometry = 0;   // 1 when the log has none (every step seeded with the last motion)
   std::size_t odometry_jumps = 0;
   std::size_t bad_scans = 0;     // too few valid beams to match
   std::size_t match_failed = 0;  // little or no overlap, or a correction beyond the bounds
@@ -54,12 +54,12 @@ std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt
 
 // Poses start at the log's first odometry pose (else the origin) so that the
 // trajectory lies in the odometry frame.
-// `followed_person(k)`, when given, says where the followed person is at scan
-// k (robot base frame; the tracker knows): beams ending within
-// opt.grid.followed_person_radius_m of it are left out of the match, or the
-// person walking ahead would pull the pose along with them.
+// `tracked_people(k)`, when given, says where the tracked people (the
+// followed person and others) are at scan k (robot base frame; the tracker
+// knows): beams ending within opt.grid.followed_person_radius_m of one are
+// left out of the match, or people walking along would pull the pose along.
 using PeopleAt = std::function<std::vector<Eigen::Vector2d>(std::size_t)>;
 TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const MappingOptions& opt = {},
-                                  const PeopleAt& followed_person = {});
+                                  const PeopleAt& tracked_people = {});
 
 }  // namespace tagalong::mapping
