@@ -38,10 +38,14 @@ boost:
   #   joint 8 x 8, smoothing 0.3:           0.0965 / 0.0930
   #   joint 16 x 16, smoothing 0.3:         0.0913 / 0.0867
   #   joint 16 x 16, 200 candidates, 0.3:   0.0940 / 0.0890 (partner search 20x cheaper)
-  #   joint 16 x 16, smoothing 0.5:         0.0860 / 0.0806 (default)
+  #   joint 16 x 16, smoothing 0.5:         0.0860 / 0.0806
+  #   joint 16 x 16, smoothing 0.7:         0.0892 / 0.0831
+  #   joint 16 x 16, smoothing 0.5, partners among the best K single dimensions of the round:
+  #     K = 100: 0.0921, 300: 0.0898, 1000: 0.0850 (default: a quarter of the all-partner search's
+  #     cost, so 500 rounds stay inside the 30 s figure, and no worse than all partners)
   weak_kind: joint     # single | joint
   joint_bins: 16       # J: joint domain J x J (each code coarsened to J bins; J <= bins, <= 16)
-  joint_candidates: 0  # partners searched: 0 = all dimensions, K = the K best single dimensions of the round
+  joint_candidates: 1000  # partners searched: 0 = all dimensions, K = the K best single dimensions of the round
   # Regularisation (ours; unregularised boosting reaches zero training error by
   # round ~500 and T1 EER stays at 0.144-0.147 up to 2,000 rounds, 9 unsigned bins):
   shrinkage: 0.5       # learning rate: outputs scaled by 0.5 (single: 0.3 alone: T1 EER 0.147 -> 0.137 at 500)

@@ -261,9 +261,13 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
       }
       for (int i = 0; i < N; ++i) row[std::size_t(i)] = std::uint8_t(coarse[code[i]] * J);
       const std::uint8_t* r = row.data();
-      weigh_dimensions(partners, codes.data(), N, w.data(), P, C, J, eps, opt.smoothing,
-                       [&](const std::uint8_t* c, int i) { return r[i] + coarse[c[i]]; }, W2_all.data(), z2.data(),
-                       threads);
+      if (J == B)  // no coarsening: skip the table
+        weigh_dimensions(partners, codes.data(), N, w.data(), P, C, J, eps, opt.smoothing,
+                         [&](const std::uint8_t* c, int i) { return r[i] + c[i]; }, W2_all.data(), z2.data(), threads);
+      else
+        weigh_dimensions(partners, codes.data(), N, w.data(), P, C, J, eps, opt.smoothing,
+                         [&](const std::uint8_t* c, int i) { return r[i] + coarse[c[i]]; }, W2_all.data(), z2.data(),
+                         threads);
       int best2 = partners.front();
       for (int d : partners)
         if (z2[std::size_t(d)] < z2[std::size_t(best2)]) best2 = d;

@@ -34,7 +34,7 @@ struct BoostOptions {
   double range_quantile = 0;  // q in [0, 0.5): bin range of a dimension from its q and 1-q quantiles, not min / max
   WeakKind weak_kind = WeakKind::joint;  // single | joint (pairs of dimensions; ours, T1-measured)
   int joint_bins = 16;        // J: bins per dimension of a joint learner's J x J domain, 2..min(bins, 16)
-  int joint_candidates = 0;   // partners searched per round: 0 = all dimensions, K = the K best single ones
+  int joint_candidates = 1000;  // partners searched per round: 0 = all dimensions, K = the K best single ones (ours, T1-measured)
   int threads = 1;
 
   // Section `boost`: weak, bins, eps, balanced_init, shrinkage, smoothing, range_quantile,
