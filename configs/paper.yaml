@@ -116,7 +116,7 @@ mapping:
     score_sigma_m: 0.05       # correlative score: Gaussian kernel around the reference points...
     score_resolution_m: 0.05  # ...rasterised into a lookup table of this cell
     score_max_range_m: 15.0
-    degenerate_score_margin: -1.0  # off: keeping a corridor slide that scores better made aces worse
+    degenerate_score_margin: 0.08  # a corridor match off odometry kept when its overlay scores this much better (csail 331); 0.0-0.02 made aces worse
     degenerate_ratio: 0.02    # corridor test: eigenvalue share of the largest
   pcl_icp:                    # baseline: PCL point-to-point ICP, 2-D estimation
     max_iterations: 50

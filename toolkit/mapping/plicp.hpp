@@ -50,7 +50,7 @@ struct PlIcpOptions {
   double score_resolution_m = 0.05;
   double score_max_range_m = 15.0;
   bool hypothesis_by_score = true;      // choose among rotation hypotheses by the score (else inlier fraction)
-  double degenerate_score_margin = -1;  // >= 0: keep a degenerate match off odometry when it scores this much better
+  double degenerate_score_margin = 0.08;// >= 0: keep a degenerate match off odometry when it scores this much better
 };
 
 struct PlIcpResult {
