@@ -38,10 +38,14 @@
 // W-cycle, which stalled on mazes (MovingAI maze512-1-0: 53 BiCGStab
 // iterations with the V-cycle fallback, 4 with the K-cycle). BiCGStab around
 // it; inexact Newton with one BiCGStab iteration per step (more, cheaper
-// steps beat fewer accurate ones). The finest level's products, the
-// evaluation of F and BiCGStab's vector work run on OpenMP threads; dot
-// products are summed in fixed blocks in a fixed order, so the result does not
-// depend on the thread count. Gauss-Seidel stays sequential (its order is the point).
+// steps beat fewer accurate ones). Only the evaluation of F and J (four exp
+// and a log per cell, one parallel region per Newton step) runs on OpenMP
+// threads; each row is independent and the max-reduction is order-free, so
+// the result does not depend on the thread count. Everything else is
+// sequential: Gauss-Seidel because its order is the point, the vector work
+// because it is memory-bound and, on a shared 2-core machine, the barriers of
+// dozens of small parallel loops per cycle cost more than they saved
+// (measured: 2 threads 3.2 s CPU against 1 thread 0.83 s at load 11).
 //
 // The hierarchy is kept with the potential (LogPotential::solver_cache), so a
 // re-solve after new obstacles reuses it: blocked or cut-off cells become
@@ -86,23 +90,9 @@ bool trace_enabled() {
 // Parallel loops only pay on the finer levels.
 constexpr int kParallelRows = 16384;
 
-// Dot product in fixed blocks summed in a fixed order, so the result (and the
-// whole solve) is bit-for-bit the same for any thread count.
-double dot(const std::vector<double>& a, const std::vector<double>& b, int threads) {
-  constexpr int kBlock = 4096;
-  const int n = int(a.size()), nb = (n + kBlock - 1) / kBlock;
-  double part[1024];
-  std::vector<double> big;
-  double* parts = part;
-  if (nb > 1024) big.resize(nb), parts = big.data();
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > kParallelRows)
-  for (int k = 0; k < nb; ++k) {
-    double s = 0;
-    for (int i = k * kBlock, e = std::min(n, (k + 1) * kBlock); i < e; ++i) s += a[i] * b[i];
-    parts[k] = s;
-  }
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
   double s = 0;
-  for (int k = 0; k < nb; ++k) s += parts[k];
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
   return s;
 }
 
@@ -180,8 +170,7 @@ void gauss_seidel(Level& L, bool forward) {
   }
 }
 
-void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y, int threads) {
-#pragma omp parallel for num_threads(threads) schedule(static) if (L.n > kParallelRows)
+void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
   for (int i = 0; i < L.n; ++i) {
     double s = 0;
     for (int p = L.ptr[i]; p < L.ptr[i + 1]; ++p) s += L.val[p] * x[L.col[p]];
@@ -324,7 +313,7 @@ struct MultigridCache : SolverCache {
     }
     std::fill(L.x.begin(), L.x.end(), 0.0);
     gauss_seidel(L, true);
-    spmv(L, L.x, L.r, threads);
+    spmv(L, L.x, L.r);
     Level& C = levels[l + 1];
     std::fill(C.b.begin(), C.b.end(), 0.0);
     for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - L.r[i];
@@ -338,23 +327,22 @@ struct MultigridCache : SolverCache {
   // accelerated by a minimal-residual (GCR) combination, on C.b into C.x.
   void kcycle(std::size_t c) {
     Level& C = levels[c];
-    auto dotc = [&](const std::vector<double>& a, const std::vector<double>& b) { return planning::dot(a, b, threads); };
     const std::vector<double> b0 = C.b;
     vcycle(c);
     C.y = C.x;                    // v1
-    spmv(C, C.y, C.w1, threads);  // w1 = A v1
-    const double w11 = dotc(C.w1, C.w1);
+    spmv(C, C.y, C.w1);  // w1 = A v1
+    const double w11 = dot(C.w1, C.w1);
     if (!(w11 > 0)) return;
-    const double a1 = dotc(C.w1, b0) / w11;
+    const double a1 = dot(C.w1, b0) / w11;
     for (int i = 0; i < C.n; ++i) C.b[i] = b0[i] - a1 * C.w1[i];  // r1
     {
       vcycle(c);
       C.v2 = C.x;
-      spmv(C, C.v2, C.w2, threads);
-      const double beta = dotc(C.w2, C.w1) / w11;
+      spmv(C, C.v2, C.w2);
+      const double beta = dot(C.w2, C.w1) / w11;
       for (int i = 0; i < C.n; ++i) C.w2[i] -= beta * C.w1[i], C.v2[i] -= beta * C.y[i];
-      const double w22 = dotc(C.w2, C.w2);
-      const double a2 = w22 > 0 ? dotc(C.w2, C.b) / w22 : 0.0;
+      const double w22 = dot(C.w2, C.w2);
+      const double a2 = w22 > 0 ? dot(C.w2, C.b) / w22 : 0.0;
       for (int i = 0; i < C.n; ++i) C.x[i] = a1 * C.y[i] + a2 * C.v2[i];
     }
     C.b = b0;
@@ -370,9 +358,6 @@ struct MultigridCache : SolverCache {
   int solve_step(double rel, int max_it) {
     const int n = levels[0].n;
     auto &r = r_, &rhat = rhat_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = sh_, &t = t_;
-    const bool par = n > kParallelRows;
-    auto dot = [&](const std::vector<double>& a, const std::vector<double>& b) { return planning::dot(a, b, threads); };
-#pragma omp parallel for num_threads(threads) schedule(static) if (par)
     for (int i = 0; i < n; ++i) r[i] = rhat[i] = -F[i], p[i] = v[i] = delta[i] = 0.0;
     const double bnorm = std::sqrt(dot(r, r));
     converged = true;
@@ -386,12 +371,10 @@ struct MultigridCache : SolverCache {
       if (rho1 == 0) break;
       const double beta = (rho1 / rho) * (alpha / omega);
       rho = rho1;
-#pragma omp parallel for num_threads(threads) schedule(static) if (par)
       for (int i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
       precondition(p, ph);
-      spmv(levels[0], ph, v, threads);
+      spmv(levels[0], ph, v);
       alpha = rho / dot(rhat, v);
-#pragma omp parallel for num_threads(threads) schedule(static) if (par)
       for (int i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
       if (std::sqrt(dot(s, s)) <= rel * bnorm) {
         for (int i = 0; i < n; ++i) delta[i] += alpha * ph[i];
@@ -399,10 +382,9 @@ struct MultigridCache : SolverCache {
         break;
       }
       precondition(s, sh);
-      spmv(levels[0], sh, t, threads);
+      spmv(levels[0], sh, t);
       const double tt = dot(t, t);
       omega = tt > 0 ? dot(t, s) / tt : 0.0;
-#pragma omp parallel for num_threads(threads) schedule(static) if (par)
       for (int i = 0; i < n; ++i) {
         delta[i] += alpha * ph[i] + omega * sh[i];
         r[i] = s[i] - omega * t[i];
