@@ -61,7 +61,8 @@ int run(const Options& o) {
   nlohmann::json rows = nlohmann::json::array();
   if (!o.json)
     std::cout << "residual tolerance " << o.tol << "; red-black GS with " << o.threads << " threads, capped at "
-              << o.ref_max_sweeps << " sweeps; multigrid and direct single-threaded\n\n"
+              << o.ref_max_sweeps << " sweeps (a capped run prints >= before its speed-up); multigrid with " << o.threads
+              << " threads for its F/J evaluation, the rest sequential; direct single-threaded\n\n"
               << "| map | unknowns | multigrid ms (Newton steps, BiCGStab its) | red-black GS ms (sweeps) | speed-up "
                  "vs GS | direct ms | speed-up vs direct | max rel. diff MG vs direct | re-solve ms (Newton steps) | "
                  "re-solve vs full | plain SOR: U(start), descent | Laplace path |\n"
