@@ -78,7 +78,7 @@ struct Level {
   std::vector<int> agg;             // node -> node of the next level
   std::vector<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
   std::vector<int> bx, by;          // block coordinates at this level
-  std::vector<double> x, b, r, y, w1, v2, w2;   // scratch
+  std::vector<double> x, b, r, y, w1, v2, w2, b0;   // scratch
 };
 
 // TAGALONG_MG_TRACE=1 in the environment prints each Newton step to stderr.
@@ -245,7 +245,13 @@ struct MultigridCache : SolverCache {
     // goal, so growing blocks always end in a few nodes).
     constexpr int kCoarsest = 120;
     while (levels.back().n > kCoarsest && levels.size() < 40) levels.push_back(coarsen(levels.back()));
-    for (auto& lv : levels) lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0);
+    // The K-cycle's vectors are needed on the coarse levels only (fresh
+    // memory is page faults: ~10 us a page on this machine).
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      Level& lv = levels[l];
+      lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0);
+      if (l > 0) lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
+    }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
     for (auto* v : {&r_, &rhat_, &p_, &v_, &ph_, &s_, &sh_, &t_, &saved}) v->assign(n, 0.0);
@@ -327,7 +333,8 @@ struct MultigridCache : SolverCache {
   // accelerated by a minimal-residual (GCR) combination, on C.b into C.x.
   void kcycle(std::size_t c) {
     Level& C = levels[c];
-    const std::vector<double> b0 = C.b;
+    std::vector<double>& b0 = C.b0;
+    b0 = C.b;
     vcycle(c);
     C.y = C.x;                    // v1
     spmv(C, C.y, C.w1);  // w1 = A v1
