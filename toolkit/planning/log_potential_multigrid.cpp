@@ -29,7 +29,11 @@
 // constants are the right coarse space in log space: J's rows sum to zero
 // away from the goal (adding a constant to U changes no Gauss-Seidel value),
 // so constants are J's near-null vectors on every aggregate, and every coarse
-// level stays a (weakly diagonally dominant) M-matrix. Smoother: forward /
+// level stays a (weakly diagonally dominant) M-matrix. (The psi-space
+// similarity transform P' = D^-1 P D_c with D = diag(psi) would make the
+// coarse basis exp(U_i - U_rep), not constant along corridors, and its
+// restriction entries exp(U_rep - U_i) overflow on coarse maze aggregates
+// whose U spans thousands; so we do not use it.) Smoother: forward /
 // backward Gauss-Seidel in the order of increasing U (downstream of the goal,
 // which along corridors nearly solves the one-sided coupling in one pass).
 // Cycle: a K-cycle (Notay and Vassilevski 2008): on each coarse level two
