@@ -33,6 +33,10 @@ TEST_CASE("correlative score: a point on a reference point scores 1, the kernel 
   // Beyond three sigma, or off the table: nothing.
   CHECK(f.score(cur, Pose2(1.2, 0.0, 0.0)) == 0.0);
   CHECK(f.score(cur, Pose2(-40.0, 3.0, 0.0)) == 0.0);
+  // A wild or broken pose scores nothing (no overflow, no NaN).
+  CHECK(f.score(cur, Pose2(1e300, -1e300, 0.0)) == 0.0);
+  CHECK(f.score(cur, Pose2(NAN, 0.0, 0.0)) == 0.0);
+  CHECK(f.score(cur, Pose2(1.0, 0.0, NAN)) == 0.0);
   // The mean over points: one on, one far.
   const ScanPoints two = points_at({{0.0, 0.0}, {5.0, 5.0}});
   CHECK(f.score(two, Pose2(1.0, 0.0, 0.0)) == doctest::Approx(0.5).epsilon(0.03));

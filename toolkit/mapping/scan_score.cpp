@@ -43,13 +43,14 @@ ScanScoreField::ScanScoreField(const ScanPoints& ref, const ScanScoreOptions& op
 }
 
 double ScanScoreField::score_points(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& t) const {
-  if (pts.empty() || table_.empty()) return 0.0;
+  if (pts.empty() || table_.empty() || !t.allFinite()) return 0.0;
   long sum = 0;
   const double ox = (t.x() - origin_m_.x()) * inv_res_, oy = (t.y() - origin_m_.y()) * inv_res_;
   for (const auto& p : pts) {
-    const int x = int(std::floor(p.x() * inv_res_ + ox)), y = int(std::floor(p.y() * inv_res_ + oy));
-    if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
-    sum += table_[std::size_t(y) * width_ + x];
+    // Bounds in double first: a wild pose must not overflow the cast (NaN fails too).
+    const double fx = std::floor(p.x() * inv_res_ + ox), fy = std::floor(p.y() * inv_res_ + oy);
+    if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_)) continue;
+    sum += table_[std::size_t(fy) * width_ + std::size_t(fx)];
   }
   return double(sum) / (255.0 * double(pts.size()));
 }
