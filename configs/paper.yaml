@@ -41,8 +41,9 @@ boost:
   #   joint 16 x 16, smoothing 0.5:         0.0860 / 0.0806
   #   joint 16 x 16, smoothing 0.7:         0.0892 / 0.0831
   #   joint 16 x 16, smoothing 0.5, partners among the best K single dimensions of the round:
-  #     K = 100: 0.0921, 300: 0.0898, 1000: 0.0850 (default: a quarter of the all-partner search's
-  #     cost, so 500 rounds stay inside the 30 s figure, and no worse than all partners)
+  #     K = 100: 0.0921, 300: 0.0898, 1000: 0.0850 (default: no worse than all partners; 500 rounds
+  #     took 1.4x the wall time of single learners back to back, all partners ~1.8x a round)
+  #   same run, `bench-classifier` without --no-svm: 0.0850 vs linear SVM 0.0915
   weak_kind: joint     # single | joint
   joint_bins: 16       # J: joint domain J x J (each code coarsened to J bins; J <= bins, <= 16)
   joint_candidates: 1000  # partners searched: 0 = all dimensions, K = the K best single dimensions of the round
