@@ -66,6 +66,64 @@ TEST_CASE("PCA fusion zeroes a negative coefficient and reduces to fewer cues wi
   CHECK(two.coeff[0] * two.coeff[0] + two.coeff[2] * two.coeff[2] == doctest::Approx(1.0));
 }
 
+TEST_CASE("PCA fusion reads the agreement component when two cues disagree") {
+  // Over 4 points a = (1,1,-1,-1) and b = (1,-1,1,-1) are orthonormal in the
+  // population sense (mean 0, sd 1, a.b = 0). L = 3 + 2a standardises to
+  // VL = a, C = 0.5 + 0.1 (-0.6 a + 0.8 b) to VC = -0.6 a + 0.8 b =
+  // (0.2, -1.4, 1.4, -0.2): correlation -0.6, Sigma = [[1, -0.6], [-0.6, 1]].
+  // Its first component (1, -1)/sqrt 2 (lambda 1.6) is a contrast: it carries
+  // none of the variance of VL + VC (share 1.6 * 0^2 = 0), the component
+  // (1, 1)/sqrt 2 (lambda 0.4) all of it (share 0.4 * 2 = 0.8). So V =
+  // (VL + VC)/sqrt 2 + 2 sqrt 0.4.
+  const double a[] = {1, 1, -1, -1}, b[] = {1, -1, 1, -1};
+  std::vector<std::array<double, 3>> raw;
+  for (int i = 0; i < 4; ++i) raw.push_back({3 + 2 * a[i], 0, 0.5 + 0.1 * (-0.6 * a[i] + 0.8 * b[i])});
+  const auto r = fuse(spaced(4), raw, CueSet::parse("L+C"), 0.05);
+  CHECK(r.lambda == doctest::Approx(0.4));
+  CHECK(r.coeff[0] == doctest::Approx(1 / std::sqrt(2.0)));
+  CHECK(r.coeff[1] == 0.0);
+  CHECK(r.coeff[2] == doctest::Approx(1 / std::sqrt(2.0)));
+  const double VC[] = {0.2, -1.4, 1.4, -0.2};
+  for (std::size_t i = 0; i < 4; ++i) {
+    CHECK(r.VC[i] == doctest::Approx(VC[i]));
+    CHECK(r.V[i] == doctest::Approx((a[i] + VC[i]) / std::sqrt(2.0) + 2 * std::sqrt(0.4)));
+  }
+  // As printed (the first component), the sign is arbitrary and zeroing
+  // keeps exactly one of the two cues.
+  const auto f = fuse(spaced(4), raw, CueSet::parse("L+C"), 0.05, FusionAxis::kFirst);
+  CHECK(f.lambda == doctest::Approx(1.6));
+  CHECK(std::max(f.coeff[0], f.coeff[2]) == doctest::Approx(1 / std::sqrt(2.0)));
+  CHECK(std::min(f.coeff[0], f.coeff[2]) == 0.0);
+
+  // 3x3: H = 7 + c with c = (1,-1,-1,1) (orthonormal to a and b) agrees with
+  // neither, so Sigma = [[1, 0, -0.6], [0, 1, 0], [-0.6, 0, 1]]: components
+  // (1,0,-1)/sqrt 2 (lambda 1.6, share 0), (0,1,0) (lambda 1, share 1) and
+  // (1,0,1)/sqrt 2 (lambda 0.4, share 0.8). H, the one cue that contradicts
+  // neither, carries the most agreement: V = VH + 2.
+  const double c[] = {1, -1, -1, 1};
+  for (int i = 0; i < 4; ++i) raw[std::size_t(i)][1] = 7 + c[i];
+  const auto t = fuse(spaced(4), raw, CueSet::parse("L+H+C"), 0.05);
+  CHECK(t.lambda == doctest::Approx(1.0));
+  CHECK(std::abs(t.coeff[0]) < 1e-9);
+  CHECK(t.coeff[1] == doctest::Approx(1.0));
+  CHECK(std::abs(t.coeff[2]) < 1e-9);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(t.V[i] == doctest::Approx(c[i] + 2));
+  // When H instead agrees with L (H = L), Sigma = [[1,1,-0.6],[1,1,-0.6],
+  // [-0.6,-0.6,1]]. With v = (1, 1, t): 0.6 t^2 - t - 1.2 = 0, so the first
+  // component is (1, 1, -0.808) (lambda 2.485, share 2.485 * 1.192^2 / 2.653
+  // = 1.33), the next (1, 1, 2.475) (lambda 0.515, share 1.27): mixed in sign,
+  // the first still carries the most of the sum's variance, so agreement and
+  // first coincide and C's negative loading is zeroed as Eq. 17 says.
+  for (int i = 0; i < 4; ++i) raw[std::size_t(i)][1] = 3 + 2 * a[i];
+  const auto g = fuse(spaced(4), raw, CueSet::parse("L+H+C"), 0.05);
+  const auto g1 = fuse(spaced(4), raw, CueSet::parse("L+H+C"), 0.05, FusionAxis::kFirst);
+  CHECK(g.lambda == doctest::Approx(2.485).epsilon(1e-3));
+  CHECK(g.lambda == doctest::Approx(g1.lambda));
+  CHECK(g.coeff[2] == 0.0);
+  CHECK(g.coeff[0] == doctest::Approx(g.coeff[1]));
+  CHECK(g.coeff[0] == doctest::Approx(g1.coeff[0]));
+}
+
 TEST_CASE("Neighbourhood averages within d_a and unavailable values") {
   // Points 0 and 1 are 30 mm apart (summed together), point 2 and 3 far.
   const std::vector<Eigen::Vector2d> xy = {{0, 0}, {0.03, 0}, {1, 0}, {2, 0}};

@@ -5,10 +5,20 @@
 #include <limits>
 #include <Eigen/Eigenvalues>
 
+#include "core/error.hpp"
+
 namespace tagalong::tracking {
 
+FusionAxis parse_fusion_axis(const std::string& s, const std::string& file, const std::string& field) {
+  if (s == "agreement") return FusionAxis::kAgreement;
+  if (s == "first") return FusionAxis::kFirst;
+  throw InputError(file, field, "expected agreement or first, got '" + s + "'");
+}
+
+const char* fusion_axis_name(FusionAxis a) { return a == FusionAxis::kAgreement ? "agreement" : "first"; }
+
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std::array<double, 3>>& raw,
-                  const CueSet& cues, double d_a_m) {
+                  const CueSet& cues, double d_a_m, FusionAxis axis) {
   const std::size_t n = std::min(xy.size(), raw.size());
   FusionResult out;
   out.VL.assign(n, 0);
@@ -56,7 +66,29 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
   // Eq. 16: covariance of the standardised values (their means are 0).
   const Eigen::MatrixXd cov = (Z.transpose() * Z) / double(n);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
-  const Eigen::Index top = m - 1;  // eigenvalues ascending
+  // Which component: every cue is a person likelihood (higher = more
+  // person-like), so the integrated value is read along the component that
+  // carries the cues' agreement. The variance of the cue sum splits over the
+  // components as 1' Sigma 1 = sum_k lambda_k (v_k . 1)^2; we take the
+  // component with the largest share, oriented so that v . 1 > 0, and then
+  // zero its negative loadings as Eq. 17 says. When the largest-eigenvalue
+  // component is itself the agreement axis (the usual case, and every case
+  // where the cues correlate positively) this is the paper's first
+  // component. It differs when the largest-variance axis is a contrast
+  // between cues: for two standardised cues with correlation r < 0 the
+  // first axis is (1, -1)/sqrt 2, whose sign is arbitrary and whose zeroing
+  // would keep one cue and drop the other at random; the agreement axis
+  // (1, 1)/sqrt 2 keeps both. Ties (within 1e-9) go to the larger eigenvalue.
+  Eigen::Index top = m - 1;  // eigenvalues ascending
+  double best_share = -1;
+  for (Eigen::Index k = m - 1; axis == FusionAxis::kAgreement && k >= 0; --k) {
+    const double s = es.eigenvectors().col(k).sum();
+    const double share = std::max(0.0, es.eigenvalues()(k)) * s * s;
+    if (share > best_share + 1e-9) {
+      best_share = share;
+      top = k;
+    }
+  }
   Eigen::VectorXd v = es.eigenvectors().col(top);
   if (v.sum() < 0) v = -v;
   out.lambda = std::max(0.0, es.eigenvalues()(top));

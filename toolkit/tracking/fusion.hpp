@@ -1,6 +1,7 @@
 #pragma once
 // Integration of the cues by PCA (paper section 3.5, Eq. 10-17).
 #include <array>
+#include <string>
 #include <vector>
 #include <Eigen/Core>
 
@@ -8,12 +9,19 @@
 
 namespace tagalong::tracking {
 
+// Which principal component Eq. 17 reads: kAgreement (ours, the default) the
+// component carrying the cues' agreement, kFirst the largest-eigenvalue one as
+// printed (its sign chosen so its components sum to >= 0).
+enum class FusionAxis { kAgreement, kFirst };
+FusionAxis parse_fusion_axis(const std::string& s, const std::string& file = "", const std::string& field = "fusion_axis");
+const char* fusion_axis_name(FusionAxis a);
+
 struct FusionResult {
   // Per point, standardised neighbourhood sums (Eq. 13-15; 0 for cues not in
   // the set) and the integrated value V (Eq. 17).
   std::vector<double> VL, VH, VC, V;
   std::array<double, 3> coeff{0, 0, 0};  // (alpha, beta, gamma) after zeroing negatives
-  double lambda = 0;                     // largest eigenvalue of the covariance
+  double lambda = 0;                     // eigenvalue of that component
 };
 
 // raw[i] = (L, H, C) at point i (values of cues not in `cues` are ignored; a
@@ -25,11 +33,13 @@ struct FusionResult {
 // 13-15 standardise by the mean and standard deviation over the points (the
 // paper writes "variance"; dividing by it would not standardise, so we use the
 // deviation; population statistics, 1/n); Eq. 16 is the covariance of the
-// standardised values; Eq. 17 takes the principal eigenvector (sign chosen so
-// that its components sum to >= 0) and its eigenvalue, zeroing negative
-// components. A cue constant over the frame standardises to 0. With one or two
+// standardised values; Eq. 17 takes the principal component of the cues'
+// agreement (the eigenvector with the largest share lambda_k (v_k . 1)^2 of
+// the variance of the cue sum, oriented so its components sum to > 0: the
+// first component unless that is a contrast between cues, see fusion.cpp)
+// and its eigenvalue, zeroing negative components. A cue constant over the frame standardises to 0. With one or two
 // cues the same code gives the 1x1 or 2x2 fusion.
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy_m, const std::vector<std::array<double, 3>>& raw,
-                  const CueSet& cues, double d_a_m);
+                  const CueSet& cues, double d_a_m, FusionAxis axis = FusionAxis::kAgreement);
 
 }  // namespace tagalong::tracking

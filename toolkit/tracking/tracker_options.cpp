@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tracking/fusion.hpp"
 #include "tracking/region_scorer.hpp"
 
 namespace tagalong::tracking {
@@ -12,7 +13,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   const ConfigReader c = root.child("tracking");
   c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_samples", "lost_support_min",
                 "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path",
-                "hog_box_scale"});
+                "hog_box_scale", "fusion_axis"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
@@ -27,6 +28,8 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   c.get("hog_snap", o.hog_snap);
   c.get("hog_path", o.hog_path);
   c.get("hog_box_scale", o.hog_box_scale);
+  c.get("fusion_axis", o.fusion_axis);
+  parse_fusion_axis(o.fusion_axis, c.file(), c.key_path("fusion_axis"));
   if (!(o.hog_box_scale >= 0.5 && o.hog_box_scale <= 3)) c.fail("hog_box_scale", "must be in [0.5, 3]");
   parse_hog_path(o.hog_path, c.file(), c.key_path("hog_path"));
   if (o.hog_snap < 0) c.fail("hog_snap", "must be >= 0");

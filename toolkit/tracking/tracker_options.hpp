@@ -18,6 +18,9 @@ struct TrackerOptions {
   ParticleFilterOptions pf;
   CueSet cues;                      // L+H+C
   double d_a_mm = 50.0;             // Eq. 10-12 neighbourhood (paper, section 6.2)
+  // Eq. 17's component: "agreement" (ours) or "first" (as printed); see
+  // tracking/fusion.hpp.
+  std::string fusion_axis = "agreement";
   // Which representative points get V: "near" = within eval_radius_m of the
   // predicted particle centroid (the paper evaluates only points close to
   // particles), "all" = every point (for the Table 1 measure and the figures).
