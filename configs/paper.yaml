@@ -61,6 +61,8 @@ tracking:
   eval_radius_m: 1.0    # "near" = within this of the predicted particle centroid (our choice)
   color_samples: 800    # C from ~800 grid-sampled pixels per box, 0 = every pixel (speed; our choice; C within 0.05 of every pixel, tested)
   hog_snap: 24          # H/C boxes snapped to 1/24 of their height and scored once per frame (speed; our choice)
+  region_centre_radius_m: 0  # > 0: H and C regions centred on the centroid of the points within this radius (the person's middle, not the leg); 0 = at the point, as the paper (0.25-0.4 gained little, tagalong hog-check)
+  hog_shifts: 0         # > 0: H = max over the box and the boxes this many snap cells left and right (the classifier is position-sensitive); 0 = the box alone (1 gained little)
   hog_box_scale: 1.3    # HOG window = person height x 1.3 about its centre: Daimler crops show the person over rows ~5.5-33 of 36 (our measurement)
   hog_path: fast        # H: box area-averaged to the window, only the model's blocks (fast | resize | pyramid)
   lost_support_min: 0.05  # lost when the best particle weight exp(-D^2/2s^2) V stays below this ...

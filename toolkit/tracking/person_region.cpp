@@ -30,4 +30,38 @@ std::optional<cv::Rect> person_region(const CameraModel& cam, const Eigen::Vecto
   return in;
 }
 
+std::vector<Eigen::Vector2d> local_centroids(const std::vector<Eigen::Vector2d>& xy, double r) {
+  if (!(r > 0)) return xy;
+  const double r2 = r * r;
+  std::vector<Eigen::Vector2d> out(xy.size());
+  for (std::size_t i = 0; i < xy.size(); ++i) {
+    Eigen::Vector2d s(0, 0);
+    int n = 0;
+    for (const auto& q : xy)
+      if ((q - xy[i]).squaredNorm() <= r2) {
+        s += q;
+        ++n;
+      }
+    out[i] = s / double(n);
+  }
+  return out;
+}
+
+cv::Rect hog_window(const cv::Rect& r, double scale, double aspect) {
+  const int h = std::max(1, int(std::lround(r.height * scale)));
+  const int w = std::max(1, int(std::lround(h * aspect)));
+  return {r.x + r.width / 2 - w / 2, r.y + r.height / 2 - h / 2, w, h};
+}
+
+cv::Rect snap_box(const cv::Rect& box, int snap, double aspect) {
+  if (snap <= 0) return box;
+  const int g = std::max(1, box.height / snap);
+  cv::Rect b;
+  b.x = (box.x + g / 2) / g * g;
+  b.y = (box.y + g / 2) / g * g;
+  b.height = std::max(g, (box.height + g / 2) / g * g);
+  b.width = std::max(1, int(std::lround(b.height * aspect)));
+  return b;
+}
+
 }  // namespace tagalong::tracking

@@ -3,6 +3,7 @@
 // floor point would cover (sections 3.3-3.4: "by setting the size of person,
 // size and position of the image region are determined").
 #include <optional>
+#include <vector>
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
@@ -21,5 +22,21 @@ struct PersonRegionOptions {
 // person is behind the camera, too small, or mostly outside the image.
 std::optional<cv::Rect> person_region(const CameraModel& cam, const Eigen::Vector2d& p_base_m,
                                       const PersonRegionOptions& opt);
+
+// Where the person a representative point belongs to stands: per point, the
+// centroid of the points within radius_m of it (itself included). A point on
+// one leg of a person then gets the middle between the legs, a point on a
+// wall stays on the wall. radius_m <= 0 returns the points.
+std::vector<Eigen::Vector2d> local_centroids(const std::vector<Eigen::Vector2d>& xy_m, double radius_m);
+
+// The classifier window for a person box: the box's height times `scale` (the
+// margin the training crops leave around the person), at the window's
+// aspect (width / height), about the box's centre. May leave the image.
+cv::Rect hog_window(const cv::Rect& person_box_px, double scale, double window_aspect);
+
+// `box` with its top-left corner and height on a grid of 1/snap of its
+// height, width from `aspect` (width / height); snap 0 leaves it. Neighbouring
+// points of one person then share a box, scored once.
+cv::Rect snap_box(const cv::Rect& box, int snap, double aspect);
 
 }  // namespace tagalong::tracking

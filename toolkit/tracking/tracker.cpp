@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "laser/representative_points.hpp"
+#include "tracking/hog_cue.hpp"
 
 namespace tagalong::tracking {
 
@@ -25,29 +26,6 @@ struct Clock {
 };
 double ms_since(double t0) { return Clock::now() - t0; }
 
-// `box` with its top-left corner and height on a grid of 1/snap of its
-// height, width from `aspect` (width / height); snap 0 leaves it.
-cv::Rect snap_box(const cv::Rect& box, int snap, double aspect) {
-  if (snap <= 0) return box;
-  const int g = std::max(1, box.height / snap);
-  cv::Rect b;
-  b.x = (box.x + g / 2) / g * g;
-  b.y = (box.y + g / 2) / g * g;
-  b.height = std::max(g, (box.height + g / 2) / g * g);
-  b.width = std::max(1, int(std::lround(b.height * aspect)));
-  return b;
-}
-
-// Scores each distinct box once: points -> index into the unique boxes.
-struct BoxSet {
-  std::map<std::array<int, 4>, std::size_t> index;
-  std::vector<cv::Rect> boxes;
-  std::size_t add(const cv::Rect& b) {
-    const auto [it, fresh] = index.emplace(std::array<int, 4>{b.x, b.y, b.width, b.height}, boxes.size());
-    if (fresh) boxes.push_back(b);
-    return it->second;
-  }
-};
 }  // namespace
 
 struct Tracker::Images {
@@ -99,26 +77,17 @@ void Tracker::evaluate(const LaserScan& scan, const Images& im, std::vector<Poin
   // nearly the same box).
   const bool want_h = opt_.cues.has(kH) && im.ok, want_c = opt_.cues.has(kC) && im.ok && has_color_model();
   if (!want_h && !want_c) return;
+  // Each point's region is that of the person it belongs to, centred between
+  // the legs (region_centre_radius_m), not on the leg the point lies on.
+  std::vector<Eigen::Vector2d> xy(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) xy[i] = pts[i].xy_m;
+  const auto centre = local_centroids(xy, opt_.region_centre_radius_m);
   std::vector<std::optional<cv::Rect>> regions(pts.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) regions[i] = region(pts[i].xy_m);
+  for (std::size_t i = 0; i < pts.size(); ++i) regions[i] = region(centre[i]);
   if (want_h) {
     const auto t0 = Clock::now();
-    const double aspect = hog_->window_aspect();
-    BoxSet set;
-    std::vector<std::size_t> which(pts.size(), SIZE_MAX);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (const auto& r = regions[i]) {
-        // The classifier window about the person box's centre: the person's
-        // height times hog_box_scale (the margin the training crops have),
-        // at the window's aspect.
-        const int h = std::max(1, int(std::lround(r->height * opt_.hog_box_scale)));
-        const int w = std::max(1, int(std::lround(h * aspect)));
-        const cv::Rect box(r->x + r->width / 2 - w / 2, r->y + r->height / 2 - h / 2, w, h);
-        which[i] = set.add(snap_box(box, opt_.hog_snap, aspect));
-      }
-    const std::vector<double> h = hog_->score(*im.bgr, set.boxes);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (which[i] != SIZE_MAX) pts[i].H = h[which[i]];
+    const std::vector<double> h = hog_cue(*hog_, *im.bgr, regions, opt_);
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i].H = h[i];
     t.H_ms += ms_since(t0);
   }
   if (want_c) {

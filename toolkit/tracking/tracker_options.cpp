@@ -13,7 +13,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   const ConfigReader c = root.child("tracking");
   c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_samples", "lost_support_min",
                 "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path",
-                "hog_box_scale", "fusion_axis"});
+                "hog_box_scale", "fusion_axis", "region_centre_radius_m", "hog_shifts"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
@@ -29,6 +29,10 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   c.get("hog_path", o.hog_path);
   c.get("hog_box_scale", o.hog_box_scale);
   c.get("fusion_axis", o.fusion_axis);
+  c.get("region_centre_radius_m", o.region_centre_radius_m);
+  c.get("hog_shifts", o.hog_shifts);
+  if (o.hog_shifts < 0 || o.hog_shifts > 8) c.fail("hog_shifts", "must be 0..8");
+  if (!(o.region_centre_radius_m >= 0 && o.region_centre_radius_m <= 2)) c.fail("region_centre_radius_m", "must be in [0, 2]");
   parse_fusion_axis(o.fusion_axis, c.file(), c.key_path("fusion_axis"));
   if (!(o.hog_box_scale >= 0.5 && o.hog_box_scale <= 3)) c.fail("hog_box_scale", "must be in [0.5, 3]");
   parse_hog_path(o.hog_path, c.file(), c.key_path("hog_path"));

@@ -39,6 +39,18 @@ struct TrackerOptions {
   // ~5.5-33 of 36 (mean gradient profile of set 1), i.e. with a margin of
   // 36 / 27.5 = 1.3. 1.0 = the bare person box.
   double hog_box_scale = 1.3;
+  // The H and C regions of a point are those of a person standing at the
+  // centroid of the points within this radius (tracking/person_region.hpp):
+  // a representative point lies on one leg, about W/2 = 0.25 m from the
+  // person's middle, and the classifier scores a box shifted by that much
+  // far lower (tagalong hog-check). 0 = at the point, as the paper (the
+  // default: on the simulator's suite, with hog_shifts 1, 0.25 / 0.4 m moved
+  // the AUC of H at the target's points from 0.553 to 0.552 / 0.590 only).
+  double region_centre_radius_m = 0.0;
+  // H is the largest over the box and the boxes hog_shifts snap cells to
+  // either side (tracking/hog_cue.hpp). 0 = the box alone (default; 1 raised
+  // the AUC of H at the target's points from 0.535 to 0.552 only).
+  int hog_shifts = 0;
   // How the HOG cue reads a box: "fast", "resize" (the reference) or
   // "pyramid"; see tracking/region_scorer.hpp.
   std::string hog_path = "fast";

@@ -1,0 +1,69 @@
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "tracking/hog_cue.hpp"
+#include "tracking/person_region.hpp"
+
+using namespace tagalong;
+using namespace tagalong::tracking;
+
+namespace {
+// H = the box's x (so a shift is visible in the value); counts the boxes scored.
+class XScorer : public RegionScorer {
+ public:
+  int calls = 0;
+  std::size_t boxes = 0;
+  double window_aspect() const override { return 0.5; }
+  std::vector<double> score(const cv::Mat&, const std::vector<cv::Rect>& b) override {
+    ++calls;
+    boxes += b.size();
+    std::vector<double> out;
+    for (const auto& r : b) out.push_back(double(r.x));
+    return out;
+  }
+};
+}  // namespace
+
+TEST_CASE("Local centroids put a leg point between the legs and leave a wall point alone") {
+  // Two legs 0.3 m apart at x = 2 (3 points each), a wall point 2 m away.
+  const std::vector<Eigen::Vector2d> xy = {{2, -0.17}, {2, -0.15}, {2, -0.13}, {2, 0.13}, {2, 0.15}, {2, 0.17}, {2, 2}};
+  const auto c = local_centroids(xy, 0.35);
+  // Within 0.35 m of (2, -0.17): its own leg and the other one (0.30, 0.32
+  // and 0.34 m away), so all six points, mean y 0; likewise from (2, 0.17).
+  CHECK(c[0].y() == doctest::Approx(0.0).epsilon(1e-12));
+  CHECK(c[0].x() == doctest::Approx(2.0));
+  CHECK(c[5].y() == doctest::Approx(0.0).epsilon(1e-12));
+  CHECK(c[6].y() == doctest::Approx(2.0));
+  // radius 0: the points themselves.
+  const auto same = local_centroids(xy, 0);
+  for (std::size_t i = 0; i < xy.size(); ++i) CHECK((same[i] - xy[i]).norm() == 0.0);
+  // A smaller radius keeps each leg to itself: mean of its three points.
+  const auto leg = local_centroids(xy, 0.05);
+  CHECK(leg[0].y() == doctest::Approx(-0.15));
+}
+
+TEST_CASE("H cue: window at the classifier's aspect, snapped, shifted by whole cells, scored once per box") {
+  TrackerOptions o;
+  o.hog_box_scale = 1.0;
+  o.hog_snap = 24;
+  const cv::Mat img(480, 640, CV_8UC3, cv::Scalar::all(0));
+  // A 96x240 person box at x = 100: window 120x240 (aspect 0.5) about its
+  // centre x = 148 -> x = 88, snapped to the 10 px grid (240 / 24) -> 90.
+  const std::vector<std::optional<cv::Rect>> boxes = {cv::Rect(100, 120, 96, 240), std::nullopt,
+                                                      cv::Rect(100, 120, 96, 240)};
+  XScorer s;
+  o.hog_shifts = 0;
+  auto h = hog_cue(s, img, boxes, o);
+  CHECK(h[0] == 90.0);
+  CHECK(std::isnan(h[1]));
+  CHECK(h[2] == 90.0);
+  CHECK(s.boxes == 1);  // the two equal boxes are scored once
+  // One cell to either side: boxes at 80, 90, 100; H is the largest.
+  XScorer s1;
+  o.hog_shifts = 1;
+  h = hog_cue(s1, img, boxes, o);
+  CHECK(h[0] == 100.0);
+  CHECK(s1.boxes == 3);
+  CHECK(s1.calls == 1);
+}
