@@ -55,9 +55,11 @@ Diff max_rel_diff(const planning::LogPotential& a, const planning::LogPotential&
 }
 
 int run(const Options& o) {
-  std::string dir = o.maps;
-  if (dir.empty()) dir = data_subdir(default_data_dir(), "grid/movingai");
-  if (dir.empty() || !fs::is_directory(dir)) throw InputError(o.maps, "--maps", "MovingAI folder not found");
+  // Without --maps the shared data's MovingAI folder is the default; name the
+  // folder looked for, so a machine without ../shared/data says what is missing.
+  const std::string dir = o.maps.empty() ? (fs::path(default_data_dir()) / "grid" / "movingai").string() : o.maps;
+  if (!fs::is_directory(dir))
+    throw InputError(dir, "--maps", "MovingAI folder not found (needs ../shared/data/grid/movingai, or pass --maps DIR)");
   nlohmann::json rows = nlohmann::json::array();
   if (!o.json)
     std::cout << "residual tolerance " << o.tol << "; red-black GS with " << o.threads << " threads, capped at "
