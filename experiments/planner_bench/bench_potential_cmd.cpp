@@ -66,8 +66,9 @@ int run(const Options& o) {
               << o.ref_max_sweeps << " sweeps (a capped run prints >= before its speed-up); multigrid with " << o.threads
               << " threads for its F/J evaluation, the rest sequential; direct single-threaded\n\n"
               << "| map | unknowns | multigrid ms (Newton steps, BiCGStab its) | red-black GS ms (sweeps) | speed-up "
-                 "vs GS | direct ms | speed-up vs direct | max rel. diff MG vs direct | re-solve ms (Newton steps) | "
-                 "re-solve vs full | plain SOR: U(start), descent | Laplace path |\n"
+                 "vs GS | direct ms | speed-up vs direct | direct residual | max rel. diff MG vs direct (cells reachable "
+                 "in one only) | re-solve ms (Newton steps) | re-solve vs full (cells reachable in one only) | plain "
+                 "SOR: U(start), descent | Laplace path |\n"
               << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& name : o.names) {
     const std::string path = (fs::path(dir) / (name + ".map")).string();
