@@ -55,17 +55,20 @@ Diff max_rel_diff(const planning::LogPotential& a, const planning::LogPotential&
 }
 
 int run(const Options& o) {
-  std::string dir = o.maps;
-  if (dir.empty()) dir = data_subdir(default_data_dir(), "grid/movingai");
-  if (dir.empty() || !fs::is_directory(dir)) throw InputError(o.maps, "--maps", "MovingAI folder not found");
+  // Without --maps the shared data's MovingAI folder is the default; name the
+  // folder looked for, so a machine without ../shared/data says what is missing.
+  const std::string dir = o.maps.empty() ? (fs::path(default_data_dir()) / "grid" / "movingai").string() : o.maps;
+  if (!fs::is_directory(dir))
+    throw InputError(dir, "--maps", "MovingAI folder not found (needs ../shared/data/grid/movingai, or pass --maps DIR)");
   nlohmann::json rows = nlohmann::json::array();
   if (!o.json)
     std::cout << "residual tolerance " << o.tol << "; red-black GS with " << o.threads << " threads, capped at "
               << o.ref_max_sweeps << " sweeps (a capped run prints >= before its speed-up); multigrid with " << o.threads
               << " threads for its F/J evaluation, the rest sequential; direct single-threaded\n\n"
               << "| map | unknowns | multigrid ms (Newton steps, BiCGStab its) | red-black GS ms (sweeps) | speed-up "
-                 "vs GS | direct ms | speed-up vs direct | max rel. diff MG vs direct | re-solve ms (Newton steps) | "
-                 "re-solve vs full | plain SOR: U(start), descent | Laplace path |\n"
+                 "vs GS | direct ms | speed-up vs direct | direct residual | max rel. diff MG vs direct (cells reachable "
+                 "in one only) | re-solve ms (Newton steps) | re-solve vs full (cells reachable in one only) | plain "
+                 "SOR: U(start), descent | Laplace path |\n"
               << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& name : o.names) {
     const std::string path = (fs::path(dir) / (name + ".map")).string();
