@@ -6,12 +6,13 @@
 #include "core/error.hpp"
 #include "experiments/mapping/removal_check.hpp"
 #include "mapping/pcl_icp.hpp"
-#include "mapping/scan_score.hpp"
 
 namespace tagalong::eval {
 
 namespace {
-bool gross(const Pose2& e) { return e.translation().norm() > 0.2 || std::abs(e.theta_rad) > 5.0 * M_PI / 180.0; }
+bool gross(const Pose2& e) {
+  return e.translation().norm() > kGrossTransM || std::abs(e.theta_rad) > kGrossRotDeg * M_PI / 180.0;
+}
 
 void find_reference_suspects(const Log& log, const mapping::MappingOptions& opt, LogEval& out) {
   const MethodEval* icp = nullptr;
@@ -41,7 +42,7 @@ void find_reference_suspects(const Log& log, const mapping::MappingOptions& opt,
       pm = r.motion;
     }
     if (gross(um.inverse() * pm)) continue;
-    const mapping::ScanScoreField f(a);
+    const mapping::ScanScoreField f(a, opt.icp.score);
     if (f.score(b, um) < f.score(b, rm) + 0.1) continue;
     skip[k] = 1;
     out.reference_suspect.push_back(k);
@@ -57,7 +58,7 @@ void find_reference_suspects(const Log& log, const mapping::MappingOptions& opt,
       }
     }
   }
-  out.icp_rpe1_reference_consistent = relative_pose_error(icp->poses, ref, 1, 0.2, 5.0, &skip);
+  out.icp_rpe1_reference_consistent = relative_pose_error(icp->poses, ref, 1, kGrossTransM, kGrossRotDeg, &skip);
 }
 }  // namespace
 

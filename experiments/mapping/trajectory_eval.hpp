@@ -16,17 +16,20 @@ struct RpeStats {
   double gross_fraction = 0;  // pairs with an error over the gross bounds
 };
 
+// A pair's error is gross beyond these (the bounds against the reference).
+constexpr double kGrossTransM = 0.2, kGrossRotDeg = 5.0;
+
 // Pairs (i, i+delta) over the common length; the error of pair i is
 // (ref_i^-1 ref_{i+delta})^-1 (est_i^-1 est_{i+delta}). Pairs whose end
 // index j has skip[j] set are left out.
 RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t delta,
-                             double gross_trans_m = 0.2, double gross_rot_deg = 5.0,
+                             double gross_trans_m = kGrossTransM, double gross_rot_deg = kGrossRotDeg,
                              const std::vector<std::uint8_t>* skip = nullptr);
-// RMS position error after aligning est to ref by a rigid motion (Umeyama,
-// no scale); 0 for fewer than 2 poses.
 // The rigid motion T (Umeyama, no scale) that best maps est's positions
 // onto ref's: T * est_i ~ ref_i; identity for fewer than 2 poses.
 Pose2 rigid_alignment(const std::vector<Pose2>& est, const std::vector<Pose2>& ref);
+// RMS position error after aligning est to ref by a rigid motion (Umeyama,
+// no scale); 0 for fewer than 2 poses.
 double absolute_trajectory_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref);
 
 }  // namespace tagalong::eval

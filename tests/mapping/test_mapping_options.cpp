@@ -58,3 +58,21 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   const ConfigReader neg(YAML::Load("{grid: {resolution_m: -1}}"), "x.yaml", "mapping");
   CHECK_THROWS_AS(MappingOptions::from_yaml(neg), InputError);
 }
+
+TEST_CASE("every grid and score key the config accepts is read, not silently ignored") {
+  const ConfigReader c(YAML::Load("{grid: {appear_free_log_odds: -2.5, appear_persist_scans: 4, followed_person_radius_m: 0.6},"
+                                  " icp: {score_sigma_m: 0.1, score_resolution_m: 0.02, score_max_range_m: 8,"
+                                  " hypothesis_by_score: false, degenerate_score_margin: 0.2}}"),
+                       "x.yaml", "mapping");
+  const MappingOptions o = MappingOptions::from_yaml(c);
+  CHECK(o.grid.appear_free_log_odds == -2.5);
+  CHECK(o.grid.appear_persist_scans == 4);
+  CHECK(o.grid.followed_person_radius_m == 0.6);
+  CHECK(o.icp.score.sigma_m == 0.1);
+  CHECK(o.icp.score.resolution_m == 0.02);
+  CHECK(o.icp.score.max_range_m == 8);
+  CHECK(o.icp.hypothesis_by_score == false);
+  CHECK(o.icp.degenerate_score_margin == 0.2);
+  const ConfigReader zero(YAML::Load("{grid: {appear_persist_scans: 0}}"), "x.yaml", "mapping");
+  CHECK_THROWS_AS(MappingOptions::from_yaml(zero), InputError);
+}

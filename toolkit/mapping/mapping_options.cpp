@@ -43,12 +43,12 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   i.get("hypothesis_rot_count", o.icp.hypothesis_rot_count);
   i.get("hypothesis_early_stop", o.icp.hypothesis_early_stop);
   i.get("degenerate_ratio", o.icp.degenerate_ratio);
-  i.get("score_sigma_m", o.icp.score_sigma_m);
-  i.get("score_resolution_m", o.icp.score_resolution_m);
-  i.get("score_max_range_m", o.icp.score_max_range_m);
+  i.get("score_sigma_m", o.icp.score.sigma_m);
+  i.get("score_resolution_m", o.icp.score.resolution_m);
+  i.get("score_max_range_m", o.icp.score.max_range_m);
   i.get("hypothesis_by_score", o.icp.hypothesis_by_score);
   i.get("degenerate_score_margin", o.icp.degenerate_score_margin);
-  if (!(o.icp.score_sigma_m > 0) || !(o.icp.score_resolution_m > 0)) i.fail("score_sigma_m", "score sigma and resolution must be positive");
+  if (!(o.icp.score.sigma_m > 0) || !(o.icp.score.resolution_m > 0)) i.fail("score_sigma_m", "score sigma and resolution must be positive");
   if (!(o.icp.gate_shrink > 0 && o.icp.gate_shrink <= 1)) i.fail("gate_shrink", "must be in (0, 1]");
   if (!(o.icp.trim_fraction >= 0 && o.icp.trim_fraction < 1)) i.fail("trim_fraction", "must be in [0, 1)");
   if (o.icp.max_iterations < 1) i.fail("max_iterations", "must be at least 1");
@@ -76,6 +76,8 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   g.get("min_see_through", o.grid.min_see_through);
   g.get("followed_person_radius_m", o.grid.followed_person_radius_m);
   g.get("appear_free_log_odds", o.grid.appear_free_log_odds);
+  g.get("appear_persist_scans", o.grid.appear_persist_scans);
+  if (o.grid.appear_persist_scans < 1) g.fail("appear_persist_scans", "must be at least 1");
   g.get("margin_m", o.grid.margin_m);
   if (!(o.grid.resolution_m > 0)) g.fail("resolution_m", "must be positive");
   return o;

@@ -6,7 +6,6 @@
 #include <optional>
 #include <Eigen/Eigenvalues>
 
-#include "mapping/scan_score.hpp"
 
 namespace tagalong::mapping {
 namespace {
@@ -71,13 +70,7 @@ class LazyScore {
  public:
   LazyScore(const ScanPoints& ref, const ScanPoints& cur, const PlIcpOptions& opt) : ref_(ref), cur_(cur), opt_(opt) {}
   double operator()(const Pose2& motion) {
-    if (!field_) {
-      ScanScoreOptions so;
-      so.sigma_m = opt_.score_sigma_m;
-      so.resolution_m = opt_.score_resolution_m;
-      so.max_range_m = opt_.score_max_range_m;
-      field_.emplace(ref_, so);
-    }
+    if (!field_) field_.emplace(ref_, opt_.score);
     return field_->score(cur_, motion);
   }
 

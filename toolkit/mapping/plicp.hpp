@@ -18,6 +18,7 @@
 
 #include "core/pose2.hpp"
 #include "mapping/scan_points.hpp"
+#include "mapping/scan_score.hpp"
 
 namespace tagalong::mapping {
 
@@ -46,9 +47,7 @@ struct PlIcpOptions {
   double degenerate_ratio = 0.02;
   // Correlative score (mapping/scan_score.hpp) used to choose between poses
   // ICP's own cost cannot tell apart.
-  double score_sigma_m = 0.05;
-  double score_resolution_m = 0.05;
-  double score_max_range_m = 15.0;
+  ScanScoreOptions score;
   bool hypothesis_by_score = true;      // choose among rotation hypotheses by the score (else inlier fraction)
   double degenerate_score_margin = 0.08;// >= 0: keep a degenerate match off odometry when it scores this much better
 };
