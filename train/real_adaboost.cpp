@@ -211,9 +211,9 @@ BoostResult train_real_adaboost(const QuantisedFeatures& q, const std::vector<st
   const int J = joint ? opt.joint_bins : 0, C = joint ? J * J : B;  // cells per learner
   if (joint && (J < 2 || J > std::min(B, 16))) throw InputError("", "boost.joint_bins", "must be in 2..min(bins, 16)");
   if (opt.joint_candidates < 0) throw InputError("", "boost.joint_candidates", "must be 0 (all) or positive");
-  // Coarse joint code of a B-bin code: the same map as BoostedModel::weak_output.
+  // Coarse joint code of each B-bin code, as inference computes it.
   std::uint8_t coarse[256] = {};
-  for (int c = 0; c < B; ++c) coarse[c] = std::uint8_t(joint ? c * J / B : c);
+  for (int c = 0; c < B; ++c) coarse[c] = std::uint8_t(joint ? joint_code(c, B, J) : c);
   std::vector<std::uint8_t> row(joint ? std::size_t(N) : 0);  // a * J of the round's first dimension
   std::vector<int> partners;
   std::vector<double> z2(joint ? std::size_t(D) : 0), W2_all(joint ? std::size_t(D) * 2 * C : 0);

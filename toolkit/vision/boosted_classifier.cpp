@@ -17,10 +17,7 @@ const char* weak_kind_name(WeakKind k) { return k == WeakKind::joint ? "joint" :
 double BoostedModel::score(const float* d, int n_weak) const {
   const int n = n_weak < 0 ? weak_count() : std::min(n_weak, weak_count());
   double h = 0;
-  if (joint())
-    for (int t = 0; t < n; ++t) h += weak_output(t, d[feature[t]], d[feature2[t]]);
-  else
-    for (int t = 0; t < n; ++t) h += weak_output(t, d[feature[t]]);
+  for (int t = 0; t < n; ++t) h += weak_output_at(t, [d](int k) { return d[k]; });
   return h;
 }
 

@@ -34,6 +34,10 @@ inline int quantise(float v, float lo, float inv_width, int bins) {
   return b < bins ? b : bins - 1;
 }
 
+// A joint learner's coarse code of a B-bin code: J of the B bins per axis.
+// The trainer and inference share it, so their cells agree.
+inline int joint_code(int code, int bins, int joint_bins) { return code * joint_bins / bins; }
+
 enum class WeakKind { single, joint };
 const char* weak_kind_name(WeakKind k);
 
@@ -67,8 +71,8 @@ struct BoostedModel {
   }
   // Output of joint weak learner `t` for the values of its two dimensions.
   float weak_output(int t, float v, float v2) const {
-    const int a = quantise(v, lo[t], inv_width[t], bins) * joint_bins / bins;
-    const int b = quantise(v2, lo2[t], inv_width2[t], bins) * joint_bins / bins;
+    const int a = joint_code(quantise(v, lo[t], inv_width[t], bins), bins, joint_bins);
+    const int b = joint_code(quantise(v2, lo2[t], inv_width2[t], bins), bins, joint_bins);
     return outputs[std::size_t(t) * cells() + std::size_t(a * joint_bins + b)];
   }
   // Output of weak learner `t` (either kind) reading descriptor values
