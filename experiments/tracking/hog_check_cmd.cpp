@@ -150,12 +150,14 @@ int run_hog_check(const HogCheckCmd& c) {
   if (!ro.model) throw InputError("", "--model", "a classifier model is needed");
   nlohmann::json out = {{"logs", nlohmann::json::array()}};
   Scores all;
-  std::printf("H (HOG cue) ROC AUC against boxes of representative points > %.1f m from every person\n"
+  if (!c.json)
+    std::printf("H (HOG cue) ROC AUC against boxes of representative points > %.1f m from every person\n"
               "| log | frames | truth box | projected box | target's points | other people | mean H truth / projected / "
               "target's points / background |\n"
               "|---|---|---|---|---|---|---|\n",
               c.clear_m);
-  auto print = [](const nlohmann::json& r) {
+  auto print = [&c](const nlohmann::json& r) {
+    if (c.json) return;
     auto f = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
     std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.3f | %.2f / %.2f / %.2f / %.2f |\n", r["log"].get<std::string>().c_str(),
                 r["frames_with_truth_box"].get<std::size_t>(), f(r["auc_truth_box"]), f(r["auc_projected_box"]),
@@ -187,7 +189,7 @@ CommandRegistrar reg{"hog-check", "Does the HOG cue separate the simulated peopl
                            ->capture_default_str();
                        sub.add_option("--target", c->target_m, "Target's points: within this (m) of its true position")
                            ->capture_default_str();
-                       sub.add_flag("--json", c->json, "Also print JSON");
+                       sub.add_flag("--json", c->json, "Print JSON instead of the table");
                        return [c] { return run_hog_check(*c); };
                      }};
 

@@ -15,8 +15,6 @@ FusionAxis parse_fusion_axis(const std::string& s, const std::string& file, cons
   throw InputError(file, field, "expected agreement or first, got '" + s + "'");
 }
 
-const char* fusion_axis_name(FusionAxis a) { return a == FusionAxis::kAgreement ? "agreement" : "first"; }
-
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std::array<double, 3>>& raw,
                   const CueSet& cues, double d_a_m, FusionAxis axis) {
   const std::size_t n = std::min(xy.size(), raw.size());

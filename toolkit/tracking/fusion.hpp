@@ -14,7 +14,6 @@ namespace tagalong::tracking {
 // printed (its sign chosen so its components sum to >= 0).
 enum class FusionAxis { kAgreement, kFirst };
 FusionAxis parse_fusion_axis(const std::string& s, const std::string& file = "", const std::string& field = "fusion_axis");
-const char* fusion_axis_name(FusionAxis a);
 
 struct FusionResult {
   // Per point, standardised neighbourhood sums (Eq. 13-15; 0 for cues not in

@@ -28,12 +28,12 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   c.get("hog_snap", o.hog_snap);
   c.get("hog_path", o.hog_path);
   c.get("hog_box_scale", o.hog_box_scale);
-  c.get("fusion_axis", o.fusion_axis);
+  if (c.has("fusion_axis"))
+    o.fusion_axis = parse_fusion_axis(c.get_or<std::string>("fusion_axis", ""), c.file(), c.key_path("fusion_axis"));
   c.get("region_centre_radius_m", o.region_centre_radius_m);
   c.get("hog_shifts", o.hog_shifts);
   if (o.hog_shifts < 0 || o.hog_shifts > 8) c.fail("hog_shifts", "must be 0..8");
   if (!(o.region_centre_radius_m >= 0 && o.region_centre_radius_m <= 2)) c.fail("region_centre_radius_m", "must be in [0, 2]");
-  parse_fusion_axis(o.fusion_axis, c.file(), c.key_path("fusion_axis"));
   if (!(o.hog_box_scale >= 0.5 && o.hog_box_scale <= 3)) c.fail("hog_box_scale", "must be in [0.5, 3]");
   parse_hog_path(o.hog_path, c.file(), c.key_path("hog_path"));
   if (o.hog_snap < 0) c.fail("hog_snap", "must be >= 0");

@@ -7,6 +7,7 @@
 #include "core/config.hpp"
 #include "laser/laser_options.hpp"
 #include "tracking/cue_set.hpp"
+#include "tracking/fusion.hpp"
 #include "tracking/particle_filter.hpp"
 #include "tracking/person_region.hpp"
 
@@ -20,7 +21,7 @@ struct TrackerOptions {
   double d_a_mm = 50.0;             // Eq. 10-12 neighbourhood (paper, section 6.2)
   // Eq. 17's component: "agreement" (ours) or "first" (as printed); see
   // tracking/fusion.hpp.
-  std::string fusion_axis = "agreement";
+  FusionAxis fusion_axis = FusionAxis::kAgreement;
   // Which representative points get V: "near" = within eval_radius_m of the
   // predicted particle centroid (the paper evaluates only points close to
   // particles), "all" = every point (for the Table 1 measure and the figures).
