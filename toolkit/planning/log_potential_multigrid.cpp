@@ -38,8 +38,8 @@
 // which along corridors nearly solves the one-sided coupling in one pass).
 // Cycle: a K-cycle (Notay and Vassilevski 2008): on each coarse level two
 // cycles combined by a minimal-residual step, which keeps plain aggregation's
-// convergence independent of the number of levels. It replaced session 2's
-// W-cycle, which stalled on mazes (MovingAI maze512-1-0: 53 BiCGStab
+// convergence independent of the number of levels. It replaced a W-cycle,
+// which stalled on mazes (MovingAI maze512-1-0: 53 BiCGStab
 // iterations with the V-cycle fallback, 4 with the K-cycle). BiCGStab around
 // it; inexact Newton with one BiCGStab iteration per step (more, cheaper
 // steps beat fewer accurate ones). Only the evaluation of F and J (four exp
