@@ -4,6 +4,8 @@
 #include <atomic>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
+#include <random>
 #include <set>
 
 #include "core/error.hpp"
@@ -24,6 +26,42 @@ void warn_missing(const Scenario& s, const PersonSpec& p, const std::string& pos
             << "; drawing procedural figures instead\n";
 }
 }  // namespace
+
+cv::Mat cutout_patchwork(const Cutout& cut, int width_px, int height_px, int cell_px, std::uint64_t seed) {
+  const cv::Mat& m = cut.bgra;
+  if (m.empty() || m.type() != CV_8UC4 || width_px < 1 || height_px < 1 || cell_px < 1) return {};
+  std::vector<cv::Rect> cells;
+  for (int y = 0; y + cell_px <= m.rows; y += cell_px)
+    for (int x = 0; x + cell_px <= m.cols; x += cell_px) {
+      bool opaque = true;
+      for (int v = y; v < y + cell_px && opaque; ++v)
+        for (int u = x; u < x + cell_px && opaque; ++u) opaque = m.at<cv::Vec4b>(v, u)[3] >= 250;
+      if (opaque) cells.emplace_back(x, y, cell_px, cell_px);
+    }
+  if (cells.empty()) return {};
+  Rng rng(seed);
+  std::vector<std::size_t> order;
+  cv::Mat out(height_px, width_px, CV_8UC3);
+  std::size_t next = 0;
+  for (int y = 0; y < height_px; y += cell_px)
+    for (int x = 0; x < width_px; x += cell_px) {
+      // Each cell once per round, rounds reshuffled: equal use of every cell.
+      if (next == order.size()) {
+        order.resize(cells.size());
+        std::iota(order.begin(), order.end(), std::size_t(0));
+        std::shuffle(order.begin(), order.end(), rng);
+        next = 0;
+      }
+      const cv::Rect src = cells[order[next++]];
+      const cv::Rect dst = cv::Rect(x, y, cell_px, cell_px) & cv::Rect(0, 0, width_px, height_px);
+      for (int v = 0; v < dst.height; ++v)
+        for (int u = 0; u < dst.width; ++u) {
+          const cv::Vec4b p = m.at<cv::Vec4b>(src.y + v, src.x + u);
+          out.at<cv::Vec3b>(dst.y + v, dst.x + u) = {p[0], p[1], p[2]};
+        }
+    }
+  return out;
+}
 
 Appearance choose_appearance(const Scenario& s, const std::string& pos_dir, std::uint64_t seed,
                              std::vector<Obstacle>& obstacles) {
@@ -82,6 +120,20 @@ Appearance choose_appearance(const Scenario& s, const std::string& pos_dir, std:
     for (Obstacle& o : obstacles)
       if (same(o.colour, was.shirt)) o.colour = now.shirt;
   }
+  // Obstacles in the target's own colours: its cut-out's patchwork at the
+  // cut-out's scale (pixels per metre of the target's height), cells of
+  // about 8 cm, so that colour alone cannot tell the object from the target.
+  if (const auto& cut = out.styles.front().cutout)
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      Obstacle& o = obstacles[k];
+      if (!o.target_texture) continue;
+      const double px_per_m = cut->bgra.rows / std::max(0.5, out.styles.front().height_m);
+      const double w_m = o.shape == Obstacle::Shape::Cylinder ? 2 * o.radius_m : std::max(o.size_x_m, o.size_y_m);
+      cv::Mat tex = cutout_patchwork(*cut, std::max(1, int(std::lround(w_m * px_per_m))),
+                                     std::max(1, int(std::lround(o.height_m * px_per_m))),
+                                     std::max(1, int(std::lround(0.08 * px_per_m))), derive_seed(seed, 43, k));
+      if (!tex.empty()) o.texture = std::make_shared<const cv::Mat>(std::move(tex));
+    }
   return out;
 }
 

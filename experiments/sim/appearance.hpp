@@ -20,9 +20,19 @@ struct Appearance {
   bool inria_missing = false;       // a person asked for inria and the crops are absent
 };
 
+// The target's colours on a thing that is not shaped like a person: the
+// cut-out's fully opaque `cell_px` x `cell_px` cells (no background, no mask
+// edge), each used equally often in a seeded random order, tiled into a
+// `width_px` x `height_px` BGR picture. Its H-S histogram is that of the
+// person's opaque cells, while no person outline survives the shuffle. Empty
+// when the cut-out has no such cell.
+cv::Mat cutout_patchwork(const Cutout& cut, int width_px, int height_px, int cell_px, std::uint64_t seed);
+
 // `pos_dir` = the INRIA pos folder ("" or absent: procedural figures and one
 // message on stderr per process). Crops are drawn from `seed`, distinct per
-// person, skipping failed cut-outs. Recolours `obstacles` as said above.
+// person, skipping failed cut-outs. Recolours `obstacles` as said above, and
+// gives those marked target_texture the target's patchwork (when the target
+// is a cut-out; otherwise they keep their plain colour).
 Appearance choose_appearance(const Scenario& s, const std::string& pos_dir, std::uint64_t seed,
                              std::vector<Obstacle>& obstacles);
 

@@ -217,7 +217,9 @@ std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::ve
   for (const Obstacle& o : world_.obstacles) {
     if (!o.present(t_s)) continue;
     if (o.shape == Obstacle::Shape::Cylinder) {
+      const std::size_t before = out.size();
       add(o.x_m, o.y_m, 2 * o.radius_m, 0, o.height_m, o.colour, false, -1, 3, o.radius_m);
+      if (out.size() > before) out.back().texture = o.texture.get();
       continue;
     }
     // A box shows its footprint's extent across the view, at its front depth.
@@ -236,6 +238,7 @@ std::vector<Billboard> CameraRenderer::figures(const Pose2& robot, const std::ve
     if (!(dmin < kInf)) continue;
     Billboard b{dmin, umin, umax, k.cy_px + k.fy_px * (v.zc - o.height_m) / dmin, k.cy_px + k.fy_px * v.zc / dmin,
                 o.colour, false, -1, 3};
+    b.texture = o.texture.get();
     if (b.u1 < 0 || b.u0 > k.width_px || b.v1 < 0 || b.v0 > k.height_px) continue;
     out.push_back(b);
   }
@@ -484,6 +487,22 @@ void CameraRenderer::render_level(const Pose2& robot, const std::vector<Billboar
       // Crops are a little darker than the lit corridor: 1.15 brings them level.
       const float shade = float(1.15 * light(lx, ly) / (1 + 0.03 * b.depth_m));
       draw_cutout(b, shade, [&](int u) { return cols[u].depth_m; }, img);
+      continue;
+    }
+    if (b.texture) {
+      // An obstacle wearing a picture (the target's colours): lit like a
+      // cut-out person, so that the same cloth renders to the same colours.
+      const double lx = view.cx_w + b.depth_m * view.fx, ly = view.cy_w + b.depth_m * view.fy;
+      const float shade = float(1.15 * light(lx, ly) / (1 + 0.03 * b.depth_m));
+      const cv::Mat& t = *b.texture;
+      const double sx = t.cols / std::max(b.u1 - b.u0, 1e-9), sy = t.rows / std::max(b.v1 - b.v0, 1e-9);
+      raster(b, W, H, [&](int u, int v) {
+        if (b.depth_m >= cols[u].depth_m) return;
+        const int x = std::clamp(int((u + 0.5 - b.u0) * sx), 0, t.cols - 1);
+        const int y = std::clamp(int((v + 0.5 - b.v0) * sy), 0, t.rows - 1);
+        const cv::Vec3b p = t.at<cv::Vec3b>(y, x);
+        img.at<cv::Vec3b>(v, u) = cv::Vec3b(sat8f(p[0] * shade), sat8f(p[1] * shade), sat8f(p[2] * shade));
+      });
       continue;
     }
     const double uc = 0.5 * (b.u0 + b.u1), hw = std::max(0.5 * (b.u1 - b.u0), 1e-9);

@@ -39,6 +39,7 @@ struct Billboard {
   int owner;                    // person id, or -1 for obstacles
   int part = 0;                 // 0 leg, 1 torso, 2 head, 3 obstacle, 4 cut-out person
   const Cutout* cut = nullptr;  // part 4: the picture; its alpha is the figure's shape
+  const cv::Mat* texture = nullptr;  // part 3: BGR picture stretched over the face (null = plain colour)
 };
 
 CameraModel camera_model(const CameraSpec& spec);

@@ -148,12 +148,37 @@ Cutout cut_out_person(const cv::Mat& crop, const std::string& source) {
   return out;
 }
 
+double mask_symmetry(const cv::Mat& m) {
+  if (m.empty() || m.type() != CV_8UC4) return 0;
+  const int H = m.rows, W = m.cols;
+  std::vector<double> centres;
+  for (int v = 0; v < int(0.15 * H); ++v) {
+    double s = 0;
+    int n = 0;
+    for (int u = 0; u < W; ++u)
+      if (m.at<cv::Vec4b>(v, u)[3] >= 128) s += u + 0.5, ++n;  // pixel centres
+    if (n > 0) centres.push_back(s / n);
+  }
+  if (centres.empty()) return 0;
+  std::nth_element(centres.begin(), centres.begin() + long(centres.size() / 2), centres.end());
+  const double spine = centres[centres.size() / 2];
+  double left = 0, right = 0;
+  for (int v = int(0.15 * H); v < int(0.6 * H); ++v)
+    for (int u = 0; u < W; ++u)
+      if (m.at<cv::Vec4b>(v, u)[3] >= 128) (u + 0.5 < spine ? left : right) += 1;
+  const double hi = std::max(left, right);
+  return hi > 0 ? std::min(left, right) / hi : 0;
+}
+
 bool usable(const Cutout& c) {
   // A person standing or walking is tall and narrow: most of the ~96 px
   // person's height, at most half as wide as tall (wider cuts hold a
   // neighbour, a bag or the background), and no more than half the window.
-  return !c.bgra.empty() && c.bgra.rows >= 78 && c.bgra.cols >= 16 && 2 * c.bgra.cols <= c.bgra.rows &&
-         c.coverage > 0.12 && c.coverage < 0.5;
+  if (c.bgra.empty() || c.bgra.rows < 78 || c.bgra.cols < 16 || 2 * c.bgra.cols > c.bgra.rows ||
+      !(c.coverage > 0.12 && c.coverage < 0.5))
+    return false;
+  if (c.source.rfind("person_and_bike", 0) == 0) return false;  // INRIA's own label for cyclists
+  return mask_symmetry(c.bgra) >= 0.2;
 }
 
 std::shared_ptr<const Cutout> inria_cutout(const std::string& path) {

@@ -36,7 +36,20 @@ Cutout cut_out_person(const cv::Mat& crop_bgr, const std::string& source = "");
 // RuntimeError when the file cannot be read.
 std::shared_ptr<const Cutout> inria_cutout(const std::string& crop_path);
 
-// Whether a cut-out is good enough to show (a failed cut is tiny or flat).
+// How evenly the mask's body lies about the spine: the spine is the median
+// column centre of the mask over its top 15 % of rows (the head), and the
+// result is min/max of the mask's pixel counts left and right of it over the
+// rows 15-60 % (shoulders to hips). A person seen from any side is about
+// even (median over the INRIA cut-outs 0.68); grabCut results that kept a
+// piece of background beside the person (a wall, a sign, a pole, a second
+// person) are lopsided. 0 for an empty mask.
+double mask_symmetry(const cv::Mat& bgra);
+
+// Whether a cut-out is good enough to show: not a failed cut (tiny or flat),
+// not a cyclist (INRIA's person_and_bike_* crops: the bike is in the mask, and
+// a bike is not what the robot follows) and not lopsided (mask_symmetry <
+// 0.2: background kept beside the person; 0.2 rejects 12 of the 261
+// otherwise usable cut-outs, of which we judged 11 bad by eye).
 bool usable(const Cutout& c);
 
 }  // namespace tagalong::sim

@@ -84,7 +84,7 @@ void read_world(const ConfigReader& w, Scenario& s) {
   positive(w, "wall_height_m", s.wall_height_m);
   for (const ConfigReader& o : items(w, "obstacles")) {
     o.allow_only({"shape", "x_m", "y_m", "yaw_deg", "size_x_m", "size_y_m", "radius_m", "height_m", "colour",
-                  "appear_s", "vanish_s"});
+                  "texture", "appear_s", "vanish_s"});
     Obstacle ob;
     const std::string shape = o.get_or<std::string>("shape", "box");
     if (shape != "box" && shape != "cylinder") o.fail("shape", "must be box or cylinder");
@@ -106,6 +106,9 @@ void read_world(const ConfigReader& w, Scenario& s) {
     positive(o, "height_m", ob.height_m);
     if (ob.vanish_s <= ob.appear_s) o.fail("vanish_s", "must be after appear_s");
     ob.colour = read_rgb(o, "colour", ob.colour);
+    const std::string texture = o.get_or<std::string>("texture", "plain");
+    if (texture != "plain" && texture != "target") o.fail("texture", "must be plain or target");
+    ob.target_texture = texture == "target";
     s.obstacles.push_back(ob);
   }
 }

@@ -3,8 +3,11 @@
 // (boxes, bins) that have a colour and may appear or vanish at given times.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "core/occupancy_grid.hpp"
 
@@ -22,6 +25,11 @@ struct Obstacle {
   double radius_m = 0.2;                  // cylinder
   double height_m = 0.8;
   Rgb colour;
+  // texture: target in the scenario: the obstacle wears the target's own
+  // colours, a patchwork of its cut-out (sim/appearance.hpp) stretched over
+  // the obstacle's face; null = the plain colour.
+  bool target_texture = false;
+  std::shared_ptr<const cv::Mat> texture;  // BGR
   double appear_s = -std::numeric_limits<double>::infinity();
   double vanish_s = std::numeric_limits<double>::infinity();
   bool present(double t_s) const { return t_s >= appear_s && t_s < vanish_s; }

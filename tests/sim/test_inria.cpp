@@ -13,6 +13,7 @@
 #include "experiments/sim/inria_cutout.hpp"
 #include "experiments/sim/simulator.hpp"
 #include "sim_test_util.hpp"
+#include "vision/color_histogram.hpp"
 
 using namespace tagalong;
 using namespace tagalong::sim;
@@ -194,4 +195,111 @@ TEST_CASE("real INRIA crops: the target and its look-alike share a cut-out; same
   } catch (const InputError& e) {
     CHECK(e.field() == "people[0].inria_crop");
   }
+}
+
+namespace {
+// A made cut-out, 100 x 48: head at columns 36-41 (rows 0-14), a 10 px torso
+// at columns 34-43 (rows 15-59), legs below; `slab` > 0 adds that many
+// columns of kept background left of the torso over rows 15-59.
+Cutout made_cutout(int slab, const std::string& source = "crop000001a.png") {
+  Cutout c;
+  c.bgra = cv::Mat(100, 48, CV_8UC4, cv::Scalar(90, 60, 40, 0));
+  auto keep = [&](int u0, int u1, int v0, int v1) {
+    for (int v = v0; v <= v1; ++v)
+      for (int u = u0; u <= u1; ++u) c.bgra.at<cv::Vec4b>(v, u)[3] = 255;
+  };
+  keep(36, 41, 0, 14);
+  keep(34, 43, 15, 59);
+  keep(34, 37, 60, 99);
+  keep(40, 43, 60, 99);
+  if (slab > 0) keep(34 - slab, 33, 15, 59);
+  c.coverage = 0.25;
+  c.source = source;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("Unusable cut-outs: background kept beside the person, cyclists") {
+  // Spine = the head's centre, 39.0; torso 5 px either side: even.
+  CHECK(mask_symmetry(made_cutout(0).bgra) == doctest::Approx(1.0));
+  CHECK(usable(made_cutout(0)));
+  // 10 columns of background on the left: 15 px left against 5 right.
+  CHECK(mask_symmetry(made_cutout(10).bgra) == doctest::Approx(5.0 / 15.0));
+  CHECK(usable(made_cutout(10)));
+  // 34 columns (a wall kept by grabCut): 39 against 5, lopsided.
+  CHECK(mask_symmetry(made_cutout(34).bgra) == doctest::Approx(5.0 / 39.0));
+  CHECK_FALSE(usable(made_cutout(34)));
+  // INRIA's cyclist crops, whatever their mask.
+  CHECK_FALSE(usable(made_cutout(0, "person_and_bike_030a.png")));
+  CHECK(mask_symmetry(cv::Mat()) == 0.0);
+}
+
+TEST_CASE("An obstacle in the target's own colours: the cut-out's patchwork, rendered on its face") {
+  // The made cut-out's pixels get random colours; its fully opaque 4x4 cells
+  // (on the 4-pixel grid) are found below.
+  Cutout c = made_cutout(0);
+  cv::Mat bgr(c.bgra.size(), CV_8UC3);
+  cv::RNG(7).fill(bgr, cv::RNG::UNIFORM, cv::Scalar(0, 0, 0), cv::Scalar(256, 256, 256));
+  for (int v = 0; v < c.bgra.rows; ++v)
+    for (int u = 0; u < c.bgra.cols; ++u) {
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(v, u);
+      cv::Vec4b& q = c.bgra.at<cv::Vec4b>(v, u);
+      q = {p[0], p[1], p[2], q[3]};
+    }
+  std::vector<cv::Mat> cells;
+  for (int y = 0; y + 4 <= c.bgra.rows; y += 4)
+    for (int x = 0; x + 4 <= c.bgra.cols; x += 4) {
+      bool opaque = true;
+      for (int v = y; v < y + 4; ++v)
+        for (int u = x; u < x + 4; ++u) opaque = opaque && c.bgra.at<cv::Vec4b>(v, u)[3] == 255;
+      if (opaque) cells.push_back(bgr(cv::Rect(x, y, 4, 4)));
+    }
+  REQUIRE(cells.size() > 20);
+  cv::Mat all_cells;
+  cv::hconcat(cells, all_cells);
+  // A texture of exactly two rounds of the cells uses each cell twice: its
+  // histogram is the opaque cells' exactly.
+  const int n = int(cells.size());
+  const cv::Mat tex = cutout_patchwork(c, 4 * n, 8, 4, 11);
+  REQUIRE(tex.size() == cv::Size(4 * n, 8));
+  const auto h_tex = vision::hs_histogram_sampled(tex, cv::Rect(0, 0, tex.cols, tex.rows), 0);
+  const auto h_cells = vision::hs_histogram_sampled(all_cells, cv::Rect(0, 0, all_cells.cols, all_cells.rows), 0);
+  CHECK(vision::bhattacharyya(h_tex, h_cells) == doctest::Approx(1.0).epsilon(1e-6));
+  // Shuffled: the cells are not in the cut-out's order.
+  cv::Mat first_round = tex(cv::Rect(0, 0, 4 * n, 4));
+  CHECK(cv::norm(first_round, all_cells, cv::NORM_INF) > 0);
+  CHECK(cutout_patchwork(Cutout{}, 10, 10, 4, 1).empty());
+
+  // Rendered: a box wearing a one-colour patchwork (blue) shows it (lit),
+  // where the plain box shows its own colour (red).
+  OpenFloor f;
+  Cutout blue = made_cutout(0);
+  for (int v = 0; v < blue.bgra.rows; ++v)
+    for (int u = 0; u < blue.bgra.cols; ++u) {
+      cv::Vec4b& q = blue.bgra.at<cv::Vec4b>(v, u);
+      q = {200, 60, 30, q[3]};
+    }
+  Obstacle box;
+  box.x_m = 3.0;
+  box.y_m = 0.0;
+  box.size_x_m = 0.4;
+  box.size_y_m = 0.5;
+  box.height_m = 1.2;
+  box.colour = {220, 30, 30};
+  f.world.obstacles = {box};
+  const Pose2 robot(0, 0, 0);
+  auto centre_px = [&](const CameraRenderer& r) {
+    const auto figs = r.figures(robot, {}, {}, 0.0);
+    REQUIRE(figs.size() == 1);
+    const cv::Mat img = r.render(robot, figs, {}, {}, 0.0);
+    const auto uv = f.cam.project({2.8, 0.0, 0.6});
+    return img.at<cv::Vec3b>(int(uv->y()), int(uv->x()));
+  };
+  const cv::Vec3b plain = centre_px(CameraRenderer(f.world, *f.grid, f.cam, 0.0, 1));
+  CHECK(plain[2] > 150);
+  CHECK(plain[0] < 90);
+  f.world.obstacles[0].texture = std::make_shared<const cv::Mat>(cutout_patchwork(blue, 20, 60, 4, 3));
+  const cv::Vec3b worn = centre_px(CameraRenderer(f.world, *f.grid, f.cam, 0.0, 1));
+  CHECK(worn[0] > 150);
+  CHECK(worn[2] < 90);
 }

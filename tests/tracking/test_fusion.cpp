@@ -150,3 +150,30 @@ TEST_CASE("Cue sets parse and print; the seven subsets") {
   REQUIRE(all.size() == 7);
   CHECK(all[6].name() == "L+H+C");
 }
+
+TEST_CASE("Statistics over the observed points: stand-ins outside the camera are not evidence") {
+  // Points 0-3 are in the camera: L = (2,0,2,0), C = (.9,.1,.9,.1), so VL =
+  // VC = (1,-1,1,-1) and the cues agree fully: Sigma = [[1,1],[1,1]], lambda
+  // = 2, V = (VL + VC)/sqrt 2 + 2 sqrt 2. Points 4-7 are outside it (C
+  // unavailable, stand-in = the lowest C, 0.1), L = (2,0,2,0) again.
+  std::vector<std::array<double, 3>> raw = {{2, NAN, 0.9}, {0, NAN, 0.1}, {2, NAN, 0.9}, {0, NAN, 0.1}};
+  for (int i = 0; i < 4; ++i) raw.push_back({i % 2 ? 0.0 : 2.0, NAN, NAN});
+  const auto obs = fuse(spaced(8), raw, CueSet::parse("L+C"), 0.05, FusionAxis::kAgreement, FusionStats::kObserved);
+  CHECK(obs.stat_points == 4);
+  CHECK(obs.lambda == doctest::Approx(2.0));
+  CHECK(obs.coeff[0] == doctest::Approx(1 / std::sqrt(2.0)));
+  CHECK(obs.coeff[2] == doctest::Approx(1 / std::sqrt(2.0)));
+  CHECK(obs.V[0] == doctest::Approx(3 * std::sqrt(2.0)));
+  // Outside: VL = 1, VC = (0.1 - 0.5) / 0.4 = -1 (still the lowest C).
+  CHECK(obs.VC[4] == doctest::Approx(-1.0));
+  CHECK(obs.V[4] == doctest::Approx(2 * std::sqrt(2.0)));
+  // Over every point the stand-ins enter: C = (.9,.1,.9,.1,.1,.1,.1,.1) has
+  // mean 0.3 and deviation sqrt 0.12, VC = (sqrt 3, -1/sqrt 3, ...), and the
+  // correlation with VL is mean(VL VC) = 1/sqrt 3: lambda = 1 + 1/sqrt 3.
+  const auto all = fuse(spaced(8), raw, CueSet::parse("L+C"), 0.05, FusionAxis::kAgreement, FusionStats::kAll);
+  CHECK(all.stat_points == 8);
+  CHECK(all.VC[0] == doctest::Approx(std::sqrt(3.0)));
+  CHECK(all.lambda == doctest::Approx(1 + 1 / std::sqrt(3.0)));
+  CHECK_THROWS_AS(parse_fusion_stats("some"), InputError);
+  CHECK(parse_fusion_stats("all") == FusionStats::kAll);
+}

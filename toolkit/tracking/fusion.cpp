@@ -15,8 +15,14 @@ FusionAxis parse_fusion_axis(const std::string& s, const std::string& file, cons
   throw InputError(file, field, "expected agreement or first, got '" + s + "'");
 }
 
+FusionStats parse_fusion_stats(const std::string& s, const std::string& file, const std::string& field) {
+  if (s == "observed") return FusionStats::kObserved;
+  if (s == "all") return FusionStats::kAll;
+  throw InputError(file, field, "expected observed or all, got '" + s + "'");
+}
+
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std::array<double, 3>>& raw,
-                  const CueSet& cues, double d_a_m, FusionAxis axis) {
+                  const CueSet& cues, double d_a_m, FusionAxis axis, FusionStats stats) {
   const std::size_t n = std::min(xy.size(), raw.size());
   FusionResult out;
   out.VL.assign(n, 0);
@@ -53,16 +59,40 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
       }
     S.row(Eigen::Index(i)) /= double(a_i);
   }
+  // Which points the statistics of Eq. 13-16 are taken over. With
+  // kObserved, only the points where every cue of the set was measured: a
+  // point outside the camera has no H and no C, and the lowest-value
+  // stand-ins it carries would, counted as evidence, make H and C look
+  // strongly correlated (both "low" together wherever the camera does not
+  // look) whatever they say inside the image, and so decide the weights of
+  // Eq. 17. The stand-ins are then standardised with the observed points'
+  // mean and deviation (they stay the lowest values). Fewer than two such
+  // points: every point, as kAll.
+  std::vector<Eigen::Index> rows;
+  if (stats == FusionStats::kObserved)
+    for (std::size_t i = 0; i < n; ++i) {
+      bool all_seen = true;
+      for (int c : active) all_seen = all_seen && std::isfinite(raw[i][std::size_t(c)]);
+      if (all_seen) rows.push_back(Eigen::Index(i));
+    }
+  if (rows.size() < 2) {
+    rows.resize(n);
+    for (std::size_t i = 0; i < n; ++i) rows[i] = Eigen::Index(i);
+  }
+  out.stat_points = rows.size();
+  const Eigen::MatrixXd Sr = S(rows, Eigen::all);
   // Eq. 13-15: standardise.
   Eigen::MatrixXd Z(Eigen::Index(n), m);
   for (int a = 0; a < m; ++a) {
-    const double mean = S.col(a).mean();
-    const double sd = std::sqrt((S.col(a).array() - mean).square().mean());
+    const double mean = Sr.col(a).mean();
+    const double sd = std::sqrt((Sr.col(a).array() - mean).square().mean());
     Z.col(a) = sd > 1e-12 * std::max(1.0, std::abs(mean)) ? Eigen::VectorXd((S.col(a).array() - mean) / sd)
                                                             : Eigen::VectorXd::Zero(Eigen::Index(n));
   }
-  // Eq. 16: covariance of the standardised values (their means are 0).
-  const Eigen::MatrixXd cov = (Z.transpose() * Z) / double(n);
+  // Eq. 16: covariance of the standardised values (their means over the
+  // statistics' points are 0).
+  const Eigen::MatrixXd Zr = Z(rows, Eigen::all);
+  const Eigen::MatrixXd cov = (Zr.transpose() * Zr) / double(rows.size());
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
   // Which component: every cue is a person likelihood (higher = more
   // person-like), so the integrated value is read along the component that

@@ -15,17 +15,27 @@ namespace tagalong::tracking {
 enum class FusionAxis { kAgreement, kFirst };
 FusionAxis parse_fusion_axis(const std::string& s, const std::string& file = "", const std::string& field = "fusion_axis");
 
+// Which points Eq. 13-16's statistics (mean, deviation, covariance) are taken
+// over: kObserved (ours, the default) the points where every cue of the set
+// was measured, kAll every point, unavailable values included at their
+// stand-in (see fuse()).
+enum class FusionStats { kObserved, kAll };
+FusionStats parse_fusion_stats(const std::string& s, const std::string& file = "", const std::string& field = "fusion_stats");
+
 struct FusionResult {
   // Per point, standardised neighbourhood sums (Eq. 13-15; 0 for cues not in
   // the set) and the integrated value V (Eq. 17).
   std::vector<double> VL, VH, VC, V;
   std::array<double, 3> coeff{0, 0, 0};  // (alpha, beta, gamma) after zeroing negatives
   double lambda = 0;                     // eigenvalue of that component
+  std::size_t stat_points = 0;           // points the statistics were taken over
 };
 
 // raw[i] = (L, H, C) at point i (values of cues not in `cues` are ignored; a
 // NaN marks a cue unavailable at that point, e.g. outside the camera view, and
-// takes the lowest available value of that cue in the frame). Eq. 10-12 over
+// takes the lowest available value of that cue in the frame; with
+// FusionStats::kObserved such points do not enter the statistics, see
+// FusionStats). Eq. 10-12 over
 // the a_i points within d_a_m (the point itself included): the paper calls
 // them averaged values and a_i the number of points, so we divide the sum by
 // a_i (a plain sum would favour wherever points are dense, e.g. near walls); Eq.
@@ -39,6 +49,7 @@ struct FusionResult {
 // and its eigenvalue, zeroing negative components. A cue constant over the frame standardises to 0. With one or two
 // cues the same code gives the 1x1 or 2x2 fusion.
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy_m, const std::vector<std::array<double, 3>>& raw,
-                  const CueSet& cues, double d_a_m, FusionAxis axis = FusionAxis::kAgreement);
+                  const CueSet& cues, double d_a_m, FusionAxis axis = FusionAxis::kAgreement,
+                  FusionStats stats = FusionStats::kObserved);
 
 }  // namespace tagalong::tracking

@@ -13,7 +13,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   const ConfigReader c = root.child("tracking");
   c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_samples", "lost_support_min",
                 "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path",
-                "hog_box_scale", "fusion_axis", "region_centre_radius_m", "hog_shifts"});
+                "hog_box_scale", "fusion_axis", "fusion_stats", "region_centre_radius_m", "hog_shifts"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
@@ -30,6 +30,8 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   c.get("hog_box_scale", o.hog_box_scale);
   if (c.has("fusion_axis"))
     o.fusion_axis = parse_fusion_axis(c.get_or<std::string>("fusion_axis", ""), c.file(), c.key_path("fusion_axis"));
+  if (c.has("fusion_stats"))
+    o.fusion_stats = parse_fusion_stats(c.get_or<std::string>("fusion_stats", ""), c.file(), c.key_path("fusion_stats"));
   c.get("region_centre_radius_m", o.region_centre_radius_m);
   c.get("hog_shifts", o.hog_shifts);
   if (o.hog_shifts < 0 || o.hog_shifts > 8) c.fail("hog_shifts", "must be 0..8");
