@@ -78,7 +78,8 @@ tracking:
   cues: L+H+C           # the integrated value of section 3.5; ablations set a subset
   d_a_mm: 50            # Eq. 10-12 neighbourhood (paper, section 6.2)
   fusion_axis: agreement  # Eq. 17 reads the principal component of the cues' agreement (largest share of the cue sum's variance, = the first component unless that is a contrast between cues); "first" = the largest-eigenvalue component as printed (our reading: its sign is arbitrary when cues disagree)
-  fusion_stats: observed  # Eq. 13-16's mean, deviation and covariance over the points where every cue was measured (a point outside the camera has no H or C; its lowest-value stand-ins would otherwise make H and C look correlated there); "all" = every point (session 3)
+  fusion_stats: all     # Eq. 13-16 statistics over every point, stand-ins for H and C outside the camera included (as sessions 1-3); "observed" = only the points every cue measured (session 4: simulator suite Table 1 of L+H+C 0.821 -> 0.777, so not used)
+  fusion_scale: moments  # Eq. 13-15 as printed (mean and deviation); "ranks" = normal scores of each cue first, so no cue's long tail (H) decides alone (session 4, simulator suite: L+H+C 0.825 -> 0.813, look-alike family 0.640 -> 0.842 but return_obstacle 0.901 -> 0.722, so not used)
   eval_scope: near      # V only at points near the particles (section 3.1); "all" for figures / Table 1
   eval_radius_m: 1.0    # "near" = within this of the predicted particle centroid (our choice)
   color_samples: 800    # C from ~800 grid-sampled pixels per box, 0 = every pixel (speed; our choice; C within 0.05 of every pixel, tested)

@@ -177,3 +177,37 @@ TEST_CASE("Statistics over the observed points: stand-ins outside the camera are
   CHECK_THROWS_AS(parse_fusion_stats("some"), InputError);
   CHECK(parse_fusion_stats("all") == FusionStats::kAll);
 }
+
+TEST_CASE("Rank scale: normal scores, ties at their average rank; a long tail no longer decides") {
+  CHECK(inverse_normal_cdf(0.5) == doctest::Approx(0.0).epsilon(1e-12));
+  CHECK(inverse_normal_cdf(0.975) == doctest::Approx(1.959964).epsilon(1e-6));
+  CHECK(inverse_normal_cdf(0.125) == doctest::Approx(-1.150349).epsilon(1e-6));
+  CHECK(inverse_normal_cdf(0.001) == doctest::Approx(-3.090232).epsilon(1e-6));
+  // (5, 5, 1, 9): ranks (2.5, 2.5, 1, 4), p = (.5, .5, .125, .875).
+  const Eigen::VectorXd ns = normal_scores(Eigen::Vector4d(5, 5, 1, 9));
+  CHECK(ns(0) == 0.0);
+  CHECK(ns(1) == 0.0);
+  CHECK(ns(2) == doctest::Approx(-1.150349).epsilon(1e-6));
+  CHECK(ns(3) == doctest::Approx(1.150349).epsilon(1e-6));
+  // Standardised, (0, 0, -a, a) becomes (0, 0, -sqrt 2, sqrt 2) whatever a is.
+  const std::vector<std::array<double, 3>> one = {{5, 0, 0}, {5, 0, 0}, {1, 0, 0}, {9, 0, 0}};
+  const auto r1 = fuse(spaced(4), one, CueSet::parse("L"), 0.05, FusionAxis::kAgreement, FusionStats::kAll,
+                       FusionScale::kRanks);
+  CHECK(r1.VL[2] == doctest::Approx(-std::sqrt(2.0)));
+  CHECK(r1.VL[3] == doctest::Approx(std::sqrt(2.0)));
+  CHECK(r1.V[3] == doctest::Approx(std::sqrt(2.0) + 2));
+  // L = (1, 2, 3, 4) and H = (0, 0.1, 0.2, 50) order the points alike: on
+  // ranks VL = VH, a correlation of 1, lambda = 2 and equal weights. On
+  // moments H's tail (one point 1.73 deviations up, the rest about -0.58) makes the
+  // correlation 0.7767 (VH = (-0.582, -0.577, -0.573, 1.732)), lambda 1.7767.
+  const std::vector<std::array<double, 3>> two = {{1, 0, 0}, {2, 0.1, 0}, {3, 0.2, 0}, {4, 50, 0}};
+  const auto rk = fuse(spaced(4), two, CueSet::parse("L+H"), 0.05, FusionAxis::kAgreement, FusionStats::kAll,
+                       FusionScale::kRanks);
+  CHECK(rk.lambda == doctest::Approx(2.0));
+  CHECK(rk.coeff[0] == doctest::Approx(rk.coeff[1]));
+  for (int i = 0; i < 4; ++i) CHECK(rk.VL[std::size_t(i)] == doctest::Approx(rk.VH[std::size_t(i)]));
+  const auto mo = fuse(spaced(4), two, CueSet::parse("L+H"), 0.05);
+  CHECK(mo.lambda == doctest::Approx(1.7767).epsilon(1e-4));
+  CHECK_THROWS_AS(parse_fusion_scale("logit"), InputError);
+  CHECK(parse_fusion_scale("ranks") == FusionScale::kRanks);
+}

@@ -100,6 +100,14 @@ TEST_CASE("Tracker options: paper.yaml equals the defaults, bad keys are refused
   CHECK(o.pf.particles == d.pf.particles);
   CHECK(o.region.height_m == d.region.height_m);
   CHECK(o.eval_scope == d.eval_scope);
+  CHECK(o.fusion_axis == d.fusion_axis);
+  CHECK(o.fusion_stats == d.fusion_stats);
+  CHECK(o.fusion_scale == d.fusion_scale);
+  CHECK(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {fusion_scale: ranks, fusion_stats: observed}}"),
+                                               "x.yaml"))
+            .fusion_scale == FusionScale::kRanks);
+  CHECK_THROWS_AS(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {fusion_scale: logit}}"), "x.yaml")),
+                  InputError);
   CHECK_THROWS_AS(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {cues: Q}}"), "x.yaml")), InputError);
   CHECK_THROWS_AS(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {nope: 1}}"), "x.yaml")), InputError);
   CHECK_THROWS_AS(

@@ -15,6 +15,53 @@ FusionAxis parse_fusion_axis(const std::string& s, const std::string& file, cons
   throw InputError(file, field, "expected agreement or first, got '" + s + "'");
 }
 
+FusionScale parse_fusion_scale(const std::string& s, const std::string& file, const std::string& field) {
+  if (s == "moments") return FusionScale::kMoments;
+  if (s == "ranks") return FusionScale::kRanks;
+  throw InputError(file, field, "expected moments or ranks, got '" + s + "'");
+}
+
+double inverse_normal_cdf(double p) {
+  // Acklam's rational approximation (relative error < 1.2e-9 over (0, 1)):
+  // neither the standard library nor Eigen or OpenCV has the normal quantile.
+  if (!(p > 0 && p < 1)) return p <= 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01,  -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
+  const double lo = 0.02425;
+  if (p < lo || p > 1 - lo) {
+    const double q = std::sqrt(-2 * std::log(p < lo ? p : 1 - p));
+    const double x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+                     ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    return p < lo ? x : -x;
+  }
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+
+Eigen::VectorXd normal_scores(const Eigen::VectorXd& x) {
+  const Eigen::Index n = x.size();
+  std::vector<Eigen::Index> order(std::size_t(n), 0);
+  for (Eigen::Index i = 0; i < n; ++i) order[std::size_t(i)] = i;
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return x(a) < x(b); });
+  Eigen::VectorXd out(n);
+  for (Eigen::Index k = 0; k < n;) {
+    Eigen::Index e = k;  // ties share their average rank
+    while (e + 1 < n && x(order[std::size_t(e + 1)]) == x(order[std::size_t(k)])) ++e;
+    const double rank = 0.5 * double(k + e) + 1;  // 1-based
+    const double z = inverse_normal_cdf((rank - 0.5) / double(n));
+    for (Eigen::Index j = k; j <= e; ++j) out(order[std::size_t(j)]) = z;
+    k = e + 1;
+  }
+  return out;
+}
+
 FusionStats parse_fusion_stats(const std::string& s, const std::string& file, const std::string& field) {
   if (s == "observed") return FusionStats::kObserved;
   if (s == "all") return FusionStats::kAll;
@@ -22,7 +69,7 @@ FusionStats parse_fusion_stats(const std::string& s, const std::string& file, co
 }
 
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std::array<double, 3>>& raw,
-                  const CueSet& cues, double d_a_m, FusionAxis axis, FusionStats stats) {
+                  const CueSet& cues, double d_a_m, FusionAxis axis, FusionStats stats, FusionScale scale) {
   const std::size_t n = std::min(xy.size(), raw.size());
   FusionResult out;
   out.VL.assign(n, 0);
@@ -59,6 +106,11 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
       }
     S.row(Eigen::Index(i)) /= double(a_i);
   }
+  // kRanks: each cue's averaged values replaced by their normal scores, so
+  // every cue enters Eq. 13-17 with the same (Gaussian) spread whatever the
+  // shape of its own distribution; see FusionScale.
+  if (scale == FusionScale::kRanks)
+    for (int a = 0; a < m; ++a) S.col(a) = normal_scores(S.col(a));
   // Which points the statistics of Eq. 13-16 are taken over. With
   // kObserved, only the points where every cue of the set was measured: a
   // point outside the camera has no H and no C, and the lowest-value

@@ -22,6 +22,24 @@ FusionAxis parse_fusion_axis(const std::string& s, const std::string& file = "",
 enum class FusionStats { kObserved, kAll };
 FusionStats parse_fusion_stats(const std::string& s, const std::string& file = "", const std::string& field = "fusion_stats");
 
+// How each cue is put on a common scale before Eq. 13-17: kMoments as
+// printed (Eq. 13-15, mean and deviation of the values), or kRanks (ours):
+// the values are first replaced by their normal scores, Phi^-1((rank - 1/2)
+// / n) with ties sharing their average rank, then standardised as printed.
+// The cues are not alike in shape: H, a boosted classifier's sum of weak
+// outputs, has a long upper tail (one well-framed person a few deviations
+// above everything), while C is a Bhattacharyya coefficient bounded by 1 and
+// L a per-beam template distance. With moments the cue with the longest tail
+// decides the top of V alone; with ranks a point must rank high in the cues
+// that the PCA weights, and a cue's ordering counts, not its tail.
+enum class FusionScale { kMoments, kRanks };
+FusionScale parse_fusion_scale(const std::string& s, const std::string& file = "", const std::string& field = "fusion_scale");
+
+// The normal quantile (inverse standard normal CDF); +-inf at 0 and 1.
+double inverse_normal_cdf(double p);
+// Normal scores of x: Phi^-1((rank - 1/2) / n), ties at their average rank.
+Eigen::VectorXd normal_scores(const Eigen::VectorXd& x);
+
 struct FusionResult {
   // Per point, standardised neighbourhood sums (Eq. 13-15; 0 for cues not in
   // the set) and the integrated value V (Eq. 17).
@@ -50,6 +68,6 @@ struct FusionResult {
 // cues the same code gives the 1x1 or 2x2 fusion.
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy_m, const std::vector<std::array<double, 3>>& raw,
                   const CueSet& cues, double d_a_m, FusionAxis axis = FusionAxis::kAgreement,
-                  FusionStats stats = FusionStats::kObserved);
+                  FusionStats stats = FusionStats::kAll, FusionScale scale = FusionScale::kMoments);
 
 }  // namespace tagalong::tracking

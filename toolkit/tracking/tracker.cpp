@@ -153,7 +153,8 @@ FrameResult Tracker::step(const LaserScan& scan, const cv::Mat* bgr, const Pose2
     xy[i] = out.points[i].xy_m;
     raw[i] = {out.points[i].L, out.points[i].H, out.points[i].C};
   }
-  out.fusion = fuse(xy, raw, opt_.cues, opt_.d_a_mm / 1000.0, opt_.fusion_axis, opt_.fusion_stats);
+  out.fusion = fuse(xy, raw, opt_.cues, opt_.d_a_mm / 1000.0, opt_.fusion_axis, opt_.fusion_stats,
+                    opt_.fusion_scale);
   for (std::size_t i = 0; i < out.points.size(); ++i) {
     auto& p = out.points[i];
     p.VL = out.fusion.VL[i];

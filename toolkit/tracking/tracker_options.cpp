@@ -13,7 +13,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   const ConfigReader c = root.child("tracking");
   c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_samples", "lost_support_min",
                 "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path",
-                "hog_box_scale", "fusion_axis", "fusion_stats", "region_centre_radius_m", "hog_shifts"});
+                "hog_box_scale", "fusion_axis", "fusion_stats", "fusion_scale", "region_centre_radius_m", "hog_shifts"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
@@ -32,6 +32,8 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
     o.fusion_axis = parse_fusion_axis(c.get_or<std::string>("fusion_axis", ""), c.file(), c.key_path("fusion_axis"));
   if (c.has("fusion_stats"))
     o.fusion_stats = parse_fusion_stats(c.get_or<std::string>("fusion_stats", ""), c.file(), c.key_path("fusion_stats"));
+  if (c.has("fusion_scale"))
+    o.fusion_scale = parse_fusion_scale(c.get_or<std::string>("fusion_scale", ""), c.file(), c.key_path("fusion_scale"));
   c.get("region_centre_radius_m", o.region_centre_radius_m);
   c.get("hog_shifts", o.hog_shifts);
   if (o.hog_shifts < 0 || o.hog_shifts > 8) c.fail("hog_shifts", "must be 0..8");

@@ -22,7 +22,8 @@ struct TrackerOptions {
   // Eq. 17's component: "agreement" (ours) or "first" (as printed); see
   // tracking/fusion.hpp.
   FusionAxis fusion_axis = FusionAxis::kAgreement;
-  FusionStats fusion_stats = FusionStats::kObserved;  // Eq. 13-16 over the points every cue measured
+  FusionStats fusion_stats = FusionStats::kAll;  // Eq. 13-16 over every point (kObserved: tried, did not pay)
+  FusionScale fusion_scale = FusionScale::kMoments;  // Eq. 13-15 as printed (kRanks: normal scores first)
   // Which representative points get V: "near" = within eval_radius_m of the
   // predicted particle centroid (the paper evaluates only points close to
   // particles), "all" = every point (for the Table 1 measure and the figures).
