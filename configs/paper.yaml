@@ -181,3 +181,6 @@ planning:
   newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-12 are needed)
   newton_linear_rel: 1.0e-3   # multigrid: a Newton step that is redone (it blew the residual up) is solved to this relative residual
   newton_linear_iterations: 1 # multigrid: BiCGStab iterations per Newton step otherwise (inexact Newton; our choice, tuned for speed)
+  multigrid_method: linear    # multigrid: 'linear' = Newton until linear_switch_residual, then one solve of the equation's exact linear form in phi = exp(U0 - U) (10-30 % less CPU than 'newton' on MovingAI 512x512, measured); 'newton' = inexact Newton to the end
+  linear_switch_residual: 1.0e-2  # multigrid linear: Newton's residual at which the linear form takes over (our choice: 1e-1 made maze512-1-0 need 28 BiCGStab its, 1e-3 only added Newton steps)
+  linear_max_iterations: 100  # multigrid linear: BiCGStab iterations before the linear form gives up and Newton finishes (it needs 2-7 on the maps measured)

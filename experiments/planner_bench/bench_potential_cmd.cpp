@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -33,10 +34,19 @@ struct Options {
   long ref_max_sweeps = 3000;
   int threads = 2;
   bool json = false;
+  std::string method = "linear";
 };
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Process CPU time (all threads), ms: on a shared machine wall time overstates
+// a solve's cost, and CPU time above wall shows what threads bought.
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 // Largest |U_a - U_b| / max(1, U_b) over cells finite in both, and the number
@@ -65,9 +75,10 @@ int run(const Options& o) {
     std::cout << "residual tolerance " << o.tol << "; red-black GS with " << o.threads << " threads, capped at "
               << o.ref_max_sweeps << " sweeps (a capped run prints >= before its speed-up); multigrid with " << o.threads
               << " threads for its F/J evaluation, the rest sequential; direct single-threaded\n\n"
-              << "| map | unknowns | multigrid ms (Newton steps, BiCGStab its) | red-black GS ms (sweeps) | speed-up "
+              << "wall ms, then [process CPU ms]\n\n"
+              << "| map | unknowns | multigrid ms [CPU] (Newton steps, BiCGStab its) | red-black GS ms [CPU] (sweeps) | speed-up "
                  "vs GS | direct ms | speed-up vs direct | direct residual | max rel. diff MG vs direct (cells reachable "
-                 "in one only) | re-solve ms (Newton steps) | re-solve vs full (cells reachable in one only) | plain "
+                 "in one only) | re-solve ms [CPU] (Newton steps) | re-solve vs full (cells reachable in one only) | plain "
                  "SOR: U(start), descent | Laplace path |\n"
               << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& name : o.names) {
@@ -82,9 +93,12 @@ int run(const Options& o) {
     planning::PlanningOptions po;
     po.residual_tol = o.tol;
     po.threads = o.threads;
+    po.multigrid_method = o.method == "newton" ? planning::MultigridMethod::Newton : planning::MultigridMethod::Linear;
 
     planning::SolveStats sm;
+    const double c_mg = cpu_ms();
     planning::LogPotential pot = planning::solve_multigrid(mask, goal, po, &sm);
+    const double mg_cpu_ms = cpu_ms() - c_mg;
     const planning::Descent d = planning::descend(mask, pot, {start.x() + 0.5, start.y() + 0.5});
     planning::SolveStats sd;
     const planning::LogPotential direct = planning::solve_direct(mask, goal, &sd);
@@ -96,6 +110,7 @@ int run(const Options& o) {
     planning::SolveStats sr;
     bool ref_converged = true;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c_ref = cpu_ms();
     try {
       planning::solve_red_black_sor(mask, goal, ref, &sr);
     } catch (const RuntimeError&) {
@@ -103,6 +118,7 @@ int run(const Options& o) {
       sr.time_ms = ms_since(t0);
       sr.iterations = o.ref_max_sweeps;
     }
+    const double ref_cpu_ms = cpu_ms() - c_ref;
     // Baseline: plain double SOR and its descent.
     const planning::PlainPotential plain = planning::solve_plain_sor(mask, goal, 1e-12, 2000, 1.9);
     const planning::PlainDescent pd = planning::descend_plain(mask, plain, start, goal);
@@ -121,13 +137,16 @@ int run(const Options& o) {
           block.push_back(q);
         }
     }
+    const double c_rs = cpu_ms();
     const planning::SolveStats sw = planning::resolve_multigrid(m2, block, po, pot);
+    const double resolve_cpu_ms = cpu_ms() - c_rs;
     const planning::LogPotential full2 = planning::solve_multigrid(m2, goal, po);
     const Diff diff_resolve = max_rel_diff(pot, full2);
     const double speedup = sr.time_ms / sm.time_ms;
     nlohmann::json row = {{"map", name},
                           {"unknowns", sm.unknowns},
                           {"multigrid_ms", sm.time_ms},
+                          {"multigrid_cpu_ms", mg_cpu_ms},
                           {"multigrid_residual", sm.residual},
                           {"multigrid_newton_steps", sm.iterations},
                           {"multigrid_linear_iterations", sm.linear_iterations},
@@ -136,6 +155,7 @@ int run(const Options& o) {
                           {"max_rel_diff_multigrid_direct", diff_direct.worst},
                           {"cells_reachable_in_one_only_multigrid_direct", diff_direct.support_mismatch},
                           {"reference_ms", sr.time_ms},
+                          {"reference_cpu_ms", ref_cpu_ms},
                           {"reference_sweeps", sr.iterations},
                           {"reference_converged", ref_converged},
                           {"speedup_vs_reference", speedup},
@@ -144,6 +164,7 @@ int run(const Options& o) {
                           {"plain_descent_steps", pd.steps},
                           {"plain_reached", pd.reached},
                           {"resolve_ms", sw.time_ms},
+                          {"resolve_cpu_ms", resolve_cpu_ms},
                           {"resolve_newton_steps", sw.iterations},
                           {"resolve_residual", sw.residual},
                           {"resolve_max_rel_diff_to_full", diff_resolve.worst},
@@ -152,11 +173,11 @@ int run(const Options& o) {
     rows.push_back(row);
     if (!o.json)
       std::cout << "| " << name << " | " << sm.unknowns << " | " << std::fixed << std::setprecision(1) << sm.time_ms
-                << " (" << sm.iterations << ", " << sm.linear_iterations << ") | " << sr.time_ms << " ("
+                << " [" << mg_cpu_ms << "] (" << sm.iterations << ", " << sm.linear_iterations << ") | " << sr.time_ms << " [" << ref_cpu_ms << "] ("
                 << sr.iterations << (ref_converged ? "" : ", NOT converged") << ") | " << (ref_converged ? "" : ">= ")
                 << speedup << "x | " << sd.time_ms << " | " << sd.time_ms / sm.time_ms << "x | " << std::scientific
                 << std::setprecision(1) << sd.residual << " | " << diff_direct.worst << " (" << diff_direct.support_mismatch
-                << ")" << std::fixed << " | " << sw.time_ms << " (" << sw.iterations << ") | " << std::scientific
+                << ")" << std::fixed << " | " << sw.time_ms << " [" << resolve_cpu_ms << "] (" << sw.iterations << ") | " << std::scientific
                 << diff_resolve.worst << " (" << diff_resolve.support_mismatch << ")" << std::fixed << " | "
                 << std::setprecision(17)
                 << plain.at(start.x(), start.y()) << std::setprecision(1) << ", " << pd.steps
@@ -175,6 +196,9 @@ CommandRegistrar reg{"bench-potential", "Potential solvers side by side: multigr
                        sub.add_option("--tol", o->tol, "Residual both solvers stop at")->capture_default_str();
                        sub.add_option("--ref-max-sweeps", o->ref_max_sweeps, "Cap on the reference's sweeps")->capture_default_str();
                        sub.add_option("--threads", o->threads, "OpenMP threads for the reference")->capture_default_str();
+                       sub.add_option("--multigrid-method", o->method, "linear (the default) or newton (session 3's)")
+                           ->check(CLI::IsMember({"linear", "newton"}))
+                           ->capture_default_str();
                        sub.add_flag("--json", o->json, "JSON instead of a Markdown table");
                        return [o] { return run(*o); };
                      }};

@@ -142,9 +142,14 @@ TEST_CASE("planning options: paper.yaml's section equals the defaults; bad value
   CHECK(a.residual_tol == b.residual_tol);
   CHECK(a.step_cells == b.step_cells);
   CHECK(int(a.solver) == int(b.solver));
+  CHECK(int(a.multigrid_method) == int(b.multigrid_method));
+  CHECK(a.linear_switch_residual == b.linear_switch_residual);
+  CHECK(a.linear_max_iterations == b.linear_max_iterations);
   test::TempDir tmp("plancfg");
   std::ofstream(tmp.file("bad.yaml")) << "planning:\n  solver: magic\n";
   CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad.yaml")).child("planning")), InputError);
+  std::ofstream(tmp.file("bad3.yaml")) << "planning:\n  multigrid_method: guess\n";
+  CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad3.yaml")).child("planning")), InputError);
   std::ofstream(tmp.file("bad2.yaml")) << "planning:\n  colour: red\n";
   CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad2.yaml")).child("planning")), InputError);
 }

@@ -314,3 +314,69 @@ TEST_CASE("multigrid warm re-solve after new obstacles equals a full solve, incl
   CHECK(st3.fell_back);
   CHECK(st3.residual <= 1e-10);
 }
+
+TEST_CASE("multigrid's linear form: the same potential as Newton alone, a Newton fallback when it cannot converge") {
+  // The random-wall map of the test above and the disc: the linear form
+  // (the default) must be kept, not fall back, and agree with Newton to the
+  // end and with the direct solve.
+  FreeMask rnd = all_free(90, 70);
+  std::mt19937 rng(11);
+  std::bernoulli_distribution wall(0.25);
+  for (int y = 0; y < rnd.height; ++y)
+    for (int x = 0; x < rnd.width; ++x)
+      if (wall(rng)) block(rnd, x, y);
+  rnd.free[10 * 90 + 10] = 1;
+  const int R = 60;
+  for (auto [mask, goal] : {std::pair{rnd, Eigen::Vector2i(10, 10)}, std::pair{disc(R), Eigen::Vector2i(R + 1, R + 1)}}) {
+    PlanningOptions o;
+    o.residual_tol = 1e-9;
+    SolveStats lin, nwt, fb;
+    const LogPotential a = solve_multigrid(mask, goal, o, &lin);
+    CHECK(lin.linear_rounds >= 1);
+    CHECK(lin.residual <= 1e-9);
+    CHECK(max_residual(mask, a) <= 1e-9);
+    o.multigrid_method = MultigridMethod::Newton;
+    const LogPotential b = solve_multigrid(mask, goal, o, &nwt);
+    CHECK(nwt.linear_rounds == 0);
+    bool same = false;
+    CHECK(rel_diff(a, b, same) < 1e-8);
+    CHECK(same);
+    CHECK(rel_diff(a, solve_direct(mask, goal), same) < 1e-8);
+    CHECK(same);
+    // One BiCGStab iteration cannot meet the linear form's per-cell test:
+    // Newton finishes, to the same residual and the same field.
+    o.multigrid_method = MultigridMethod::Linear;
+    o.linear_max_iterations = 1;
+    const LogPotential c = solve_multigrid(mask, goal, o, &fb);
+    CHECK(fb.linear_rounds == 0);
+    CHECK(fb.residual <= 1e-9);
+    CHECK(rel_diff(c, b, same) < 1e-8);
+  }
+}
+
+TEST_CASE("multigrid: a kept cache reused for another map gives the same field bit for bit") {
+  // Caches of dropped potentials are reused (their buffers keep their
+  // capacity); nothing of the previous map may leak into the next solve.
+  FreeMask big = all_free(120, 90), small = disc(20);
+  for (int y = 10; y < 80; ++y) block(big, 60, y);
+  const LogPotential first = solve_multigrid(big, {5, 5}, PlanningOptions{});
+  const std::vector<double> u_first = first.u;
+  {
+    const LogPotential a = solve_multigrid(small, {21, 21}, PlanningOptions{});
+    const LogPotential b = solve_multigrid(big, {100, 80}, PlanningOptions{});
+    CHECK(a.reachable(21, 30));
+    CHECK(b.reachable(5, 5));
+  }
+  const LogPotential again = solve_multigrid(big, {5, 5}, PlanningOptions{});  // from a reused cache
+  CHECK(again.u == u_first);
+  // and the re-solve on a reused cache still equals a full solve
+  LogPotential pot = solve_multigrid(small, {21, 21}, PlanningOptions{});
+  FreeMask s2 = small;
+  std::vector<Eigen::Vector2i> added;
+  for (int x = 18; x < 25; ++x) block(s2, x, 26), added.emplace_back(x, 26);
+  const SolveStats st = resolve_multigrid(s2, added, PlanningOptions{}, pot);
+  CHECK(st.residual <= 1e-6);
+  bool same = false;
+  CHECK(rel_diff(pot, solve_direct(s2, {21, 21}), same) < 1e-5);
+  CHECK(same);
+}

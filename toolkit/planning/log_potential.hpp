@@ -56,7 +56,8 @@ struct SolveStats {
   std::string solver;        // "direct", "red_black_sor", "warm_worklist", "multigrid", "multigrid_warm"
   double residual = 0;       // max relative residual at the end (see above)
   long iterations = 0;       // sweeps (SOR), cell updates (worklist), 1 (direct), Newton steps (multigrid)
-  long linear_iterations = 0;  // multigrid: BiCGStab iterations over all Newton steps
+  long linear_iterations = 0;  // multigrid: BiCGStab iterations over all Newton steps and linear rounds
+  long linear_rounds = 0;      // multigrid: solves of the linear form that were kept (0: Newton alone)
   std::size_t unknowns = 0;  // free cells connected to the goal, goal excluded
   double time_ms = 0;
   bool fell_back = false;    // warm re-solve gave up and did a full solve

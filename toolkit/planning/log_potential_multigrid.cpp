@@ -62,9 +62,12 @@
 #include <cmath>
 #include <numeric>
 #include <omp.h>
+#include <memory>
+#include <mutex>
 #include <queue>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "core/error.hpp"
 #include "planning/log_potential.hpp"
@@ -91,6 +94,12 @@ bool trace_enabled() {
   return on;
 }
 
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 // Parallel loops only pay on the finer levels.
 constexpr int kParallelRows = 16384;
 
@@ -105,10 +114,17 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
+// Integer work arrays of the set-up, kept with the cache (see MultigridCache).
+struct SetupScratch {
+  std::vector<int> parent, id_of_root, cptr, child, fill, buf;
+};
+
 // Aggregates of `f` (components of each 2x2 block of its nodes) and the
-// coarse level's sparsity with the nnz map.
-Level coarsen(Level& f) {
-  std::vector<int> parent(f.n);
+// coarse level's sparsity with the nnz map, into `c` (whose vectors are
+// reused: clear() and assign() keep their capacity).
+void coarsen(Level& f, Level& c, SetupScratch& sc) {
+  std::vector<int>& parent = sc.parent;
+  parent.resize(f.n);
   std::iota(parent.begin(), parent.end(), 0);
   for (int i = 0; i < f.n; ++i)
     for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) {
@@ -117,9 +133,13 @@ Level coarsen(Level& f) {
       const int a = find_root(parent, i), b = find_root(parent, j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
-  Level c;
+  c.n = 0;
+  c.bx.clear();
+  c.by.clear();
+  c.col.clear();
   f.agg.assign(f.n, -1);
-  std::vector<int> id_of_root(f.n, -1);
+  std::vector<int>& id_of_root = sc.id_of_root;
+  id_of_root.assign(f.n, -1);
   for (int i = 0; i < f.n; ++i) {
     const int r = find_root(parent, i);
     if (id_of_root[r] < 0) {
@@ -132,18 +152,18 @@ Level coarsen(Level& f) {
   // Children of each aggregate (a counting sort), then each aggregate's
   // coarse neighbours from its children's rows: a handful per aggregate, so a
   // small sorted buffer per row keeps this linear in nnz.
-  std::vector<int> cptr(c.n + 1, 0), child(f.n);
+  std::vector<int>&cptr = sc.cptr, &child = sc.child, &fill = sc.fill;
+  cptr.assign(c.n + 1, 0);
+  child.resize(f.n);
   for (int i = 0; i < f.n; ++i) ++cptr[f.agg[i] + 1];
   for (int I = 0; I < c.n; ++I) cptr[I + 1] += cptr[I];
-  {
-    std::vector<int> fill(cptr.begin(), cptr.end() - 1);
-    for (int i = 0; i < f.n; ++i) child[fill[f.agg[i]]++] = i;
-  }
+  fill.assign(cptr.begin(), cptr.end() - 1);
+  for (int i = 0; i < f.n; ++i) child[fill[f.agg[i]]++] = i;
   c.ptr.assign(c.n + 1, 0);
   c.diag.assign(c.n, -1);
   c.col.reserve(f.col.size() / 2);
   f.cmap.resize(f.col.size());
-  std::vector<int> buf;
+  std::vector<int>& buf = sc.buf;
   for (int I = 0; I < c.n; ++I) {
     buf.clear();
     for (int q = cptr[I]; q < cptr[I + 1]; ++q)
@@ -161,7 +181,6 @@ Level coarsen(Level& f) {
         f.cmap[p] = base + int(std::lower_bound(buf.begin(), buf.end(), f.agg[f.col[p]]) - buf.begin());
   }
   c.val.assign(c.col.size(), 0.0);
-  return c;
 }
 
 void gauss_seidel(Level& L, bool forward) {
@@ -195,15 +214,21 @@ struct MultigridCache : SolverCache {
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
-  std::vector<double> F, delta;
+  std::vector<double> F, delta, rhs, diag_shift;
+  bool linear_mode = false;  // apply_a adds diag_shift (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
   // BiCGStab's vectors and Newton's saved step, allocated once per map: fresh
   // large allocations are fresh pages, and page faults cost more than the
   // arithmetic on this kind of machine.
   std::vector<double> r_, rhat_, p_, v_, ph_, s_, sh_, t_, saved;
+  // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
+  SetupScratch setup;
+  std::vector<int> order, bucket_head, bucket_next, bucket_item;
+  std::vector<double> tentative;
 
   void build(const FreeMask& mask, std::size_t goal_cell, const std::vector<int>& order) {
+    const double ta = thread_cpu_ms();
     width = mask.width;
     height = mask.height;
     goal = goal_cell;
@@ -215,8 +240,10 @@ struct MultigridCache : SolverCache {
         cell_of.push_back(c);
       }
     const int n = int(cell_of.size());
-    Level L;
+    if (levels.empty()) levels.emplace_back();
+    Level& L = levels[0];
     L.n = n;
+    L.col.clear();
     L.ptr.assign(n + 1, 0);
     L.diag.resize(n);
     nb_cell.resize(n);
@@ -243,12 +270,17 @@ struct MultigridCache : SolverCache {
     }
     L.val.assign(L.col.size(), 0.0);
     active.assign(n, 1);
-    levels.clear();
-    levels.push_back(std::move(L));
+    const double tb = thread_cpu_ms();
     // Coarsen until a dense LU is cheap (every unknown is connected to the
     // goal, so growing blocks always end in a few nodes).
     constexpr int kCoarsest = 120;
-    while (levels.back().n > kCoarsest && levels.size() < 40) levels.push_back(coarsen(levels.back()));
+    std::size_t count = 1;
+    for (; levels[count - 1].n > kCoarsest && count < 40; ++count) {
+      if (levels.size() <= count) levels.emplace_back();
+      coarsen(levels[count - 1], levels[count], setup);
+    }
+    levels.resize(count);
+    const double tc = thread_cpu_ms();
     // The K-cycle's vectors are needed on the coarse levels only (fresh
     // memory is page faults: ~10 us a page on this machine).
     for (std::size_t l = 0; l < levels.size(); ++l) {
@@ -258,7 +290,12 @@ struct MultigridCache : SolverCache {
     }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
+    rhs.assign(n, 0.0);
+    diag_shift.assign(n, 0.0);
     for (auto* v : {&r_, &rhat_, &p_, &v_, &ph_, &s_, &sh_, &t_, &saved}) v->assign(n, 0.0);
+    if (trace_enabled())
+      std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f\n", tb - ta, tc - tb,
+                   thread_cpu_ms() - tc);
   }
 
   // F and the Jacobian's fine-level values at U; returns max |F| over active unknowns.
@@ -365,14 +402,42 @@ struct MultigridCache : SolverCache {
     out = levels[0].x;
   }
 
-  // BiCGStab, right preconditioned, for J delta = -F to relative residual `rel`.
-  int solve_step(double rel, int max_it) {
+  // The linear form of the equation at the current U0 (after evaluate(U0)):
+  // with phi = exp(U0 - U), psi_x = mean of its neighbours' psi is exactly
+  //     exp(-F_x) phi_x - sum_n Pi_xn phi_n = Pi_x,goal        (phi_goal = 1)
+  // (row x of 4 psi_x = sum psi_n divided by sum_n exp(-U0_n)): Newton's
+  // Jacobian with exp(-F) on the diagonal. Its entries are in [0, 1] off the
+  // diagonal whatever U0 is; its solution is O(1) where U0 is good to O(1).
+  // Unknown x = phi - 1, so the right-hand side is 1 - exp(-F), ~F near the
+  // solution. Blocked rows stay identity rows with right-hand side 0.
+  //
+  // The hierarchy stays built from Newton's Jacobian J = I - Pi (the same
+  // matrix with 1 on the diagonal): its rows sum to zero, so constants are its
+  // near-null vectors and every Galerkin level is an M-matrix. The linear
+  // form's own diagonal would break that on coarse aggregates wherever the
+  // guess is off (row sums exp(-F) - 1 of either sign), so it enters only the
+  // outer Krylov product, as A = J + diag(exp(-F) - 1).
+  void linearise() {
+    for (int k = 0; k < levels[0].n; ++k) {
+      diag_shift[k] = active[k] ? std::expm1(-F[k]) : 0.0;
+      rhs[k] = -diag_shift[k];
+    }
+  }
+  void apply_a(const std::vector<double>& x, std::vector<double>& y) const {
+    spmv(levels[0], x, y);
+    if (linear_mode)
+      for (int k = 0; k < levels[0].n; ++k) y[k] += diag_shift[k] * x[k];
+  }
+
+  // BiCGStab, right preconditioned, for A delta = rhs from delta = 0, until
+  // done(residual, delta) or max_it iterations.
+  template <class Done>
+  int solve_step(Done done, int max_it) {
     const int n = levels[0].n;
     auto &r = r_, &rhat = rhat_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = sh_, &t = t_;
-    for (int i = 0; i < n; ++i) r[i] = rhat[i] = -F[i], p[i] = v[i] = delta[i] = 0.0;
-    const double bnorm = std::sqrt(dot(r, r));
+    for (int i = 0; i < n; ++i) r[i] = rhat[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
     converged = true;
-    if (bnorm == 0) return 0;
+    if (done(r, delta)) return 0;
     converged = false;
     double rho = 1, alpha = 1, omega = 1;
     int it = 0;
@@ -384,23 +449,22 @@ struct MultigridCache : SolverCache {
       rho = rho1;
       for (int i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
       precondition(p, ph);
-      spmv(levels[0], ph, v);
+      apply_a(ph, v);
       alpha = rho / dot(rhat, v);
-      for (int i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
-      if (std::sqrt(dot(s, s)) <= rel * bnorm) {
-        for (int i = 0; i < n; ++i) delta[i] += alpha * ph[i];
+      for (int i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i], delta[i] += alpha * ph[i];
+      if (done(s, delta)) {
         converged = true;
         break;
       }
       precondition(s, sh);
-      spmv(levels[0], sh, t);
+      apply_a(sh, t);
       const double tt = dot(t, t);
       omega = tt > 0 ? dot(t, s) / tt : 0.0;
       for (int i = 0; i < n; ++i) {
-        delta[i] += alpha * ph[i] + omega * sh[i];
+        delta[i] += omega * sh[i];
         r[i] = s[i] - omega * t[i];
       }
-      if (std::sqrt(dot(r, r)) <= rel * bnorm) {
+      if (done(r, delta)) {
         converged = true;
         break;
       }
@@ -408,9 +472,70 @@ struct MultigridCache : SolverCache {
     }
     return it;
   }
+
+  // Newton's step J delta = -F to relative residual `rel` (2-norm).
+  int newton_step(double rel, int max_it) {
+    linear_mode = false;
+    for (int i = 0; i < levels[0].n; ++i) rhs[i] = -F[i];
+    const double bnorm = std::sqrt(dot(rhs, rhs));
+    return solve_step([&](const std::vector<double>& r, const std::vector<double>&) { return std::sqrt(dot(r, r)) <= rel * bnorm; },
+                      max_it);
+  }
+
+  // The linear form's solve until every active row's residual relative to
+  // its own term, |r_x| / (exp(-F_x) phi_x), is below `tol`: to first order
+  // the log-space residual of U = U0 - ln phi (which is checked exactly after).
+  int linear_step(double tol, int max_it) {
+    const Level& L = levels[0];
+    linear_mode = true;
+    return solve_step(
+        [&](const std::vector<double>& r, const std::vector<double>& x) {
+          for (int k = 0; k < L.n; ++k) {
+            const double phi = 1.0 + x[k];
+            if (!(std::abs(r[k]) <= tol * (1.0 + diag_shift[k]) * phi)) return false;  // also phi <= 0, NaN
+          }
+          return true;
+        },
+        max_it);
+  }
 };
 
 namespace {
+
+// Caches of finished potentials, kept for the next solve: a 512x512 map's
+// hierarchy and work vectors are ~60 MB, and on this kind of machine (a VM)
+// first-touching fresh pages costs 10-15 us each, ~100-200 ms a solve (more
+// than its Galerkin products). A potential's cache comes back here when the
+// last copy of the potential is gone; its vectors keep their capacity, so the
+// next solve on a map of that size touches no new pages. At most two are
+// kept (a potential and its re-solve's full-solve check in the benchmarks).
+struct CachePool {
+  std::mutex mutex;
+  std::vector<std::unique_ptr<MultigridCache>> idle;
+};
+CachePool& cache_pool() {
+  static CachePool* pool = new CachePool;  // never destroyed: potentials may outlive static destruction
+  return *pool;
+}
+
+std::shared_ptr<MultigridCache> take_cache() {
+  CachePool& pool = cache_pool();
+  MultigridCache* c = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(pool.mutex);
+    if (!pool.idle.empty()) {
+      c = pool.idle.back().release();
+      pool.idle.pop_back();
+    }
+  }
+  if (!c) c = new MultigridCache;
+  return std::shared_ptr<MultigridCache>(c, [](MultigridCache* p) {
+    CachePool& pl = cache_pool();
+    std::lock_guard<std::mutex> lock(pl.mutex);
+    if (pl.idle.size() < 2) pl.idle.emplace_back(p);
+    else delete p;
+  });
+}
 
 // Newton iterations from pot.u until max |F| <= tol.
 void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
@@ -429,7 +554,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     // residual (Eisenstat and Walker's idea, in its simplest form). A loose
     // solve can give a wild step; such a step is undone and redone accurately.
     const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.5 * res, opts.newton_linear_rel, 0.5);
-    const int its = mg.solve_step(rel, accurate ? 300 : std::max(1, opts.newton_linear_iterations));
+    const int its = mg.newton_step(rel, accurate ? 300 : std::max(1, opts.newton_linear_iterations));
     linear += its;
     if (trace_enabled()) std::fprintf(stderr, "multigrid: Newton step %d from residual %.3g, %d BiCGStab its\n", steps, res, its);
     for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
@@ -451,10 +576,80 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     res = res_new;
   }
   st.residual = res;
-  st.iterations = steps;
-  st.linear_iterations = linear;
+  st.iterations += steps;
+  st.linear_iterations += linear;
 }
 
+// The linear form (MultigridCache::linearise) solved at U0 = pot.u, then
+// U = U0 - ln phi. The equation is linear in phi, so there is no Newton
+// overshoot and the Galerkin products are formed once per round; but the
+// stopping test is relative per cell (|r_x| <= tol phi_x), so U0 must be good
+// to O(1) everywhere: where phi spans tens of orders of magnitude BiCGStab's
+// 2-norm cannot resolve the small ones. That holds for the previous solution
+// of a re-solve, and for Newton's iterate once its residual is small; the
+// bucket-queue guess is 10-80 nats low on open maps, so it does not.
+// Returns false (pot.u as it was) when a round does not converge in
+// opts.linear_max_iterations, so that the caller can fall back to Newton.
+bool linear_rounds(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st, double& res) {
+  constexpr int kMaxRounds = 3;  // one does it on every map measured; more means U0 was not good enough
+  std::vector<double>& saved = mg.saved;
+  int rounds = 0;
+  while (res > opts.residual_tol) {
+    if (rounds >= kMaxRounds || !std::isfinite(res)) return false;
+    mg.linearise();
+    mg.galerkin();
+    // Half the stated tolerance: the stopping test is first order in the
+    // residual and BiCGStab's recursive residual drifts from the true one.
+    const int its = mg.linear_step(0.5 * opts.residual_tol, opts.linear_max_iterations);
+    st.linear_iterations += its;
+    if (!mg.converged) {
+      if (trace_enabled()) std::fprintf(stderr, "multigrid: linear round %d did not converge in %d its\n", rounds + 1, its);
+      return false;
+    }
+    for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
+      if (mg.active[k]) {
+        double& u = pot.u[mg.cell_of[k]];
+        saved[k] = u;
+        u = std::max(0.0, u - std::log(1.0 + mg.delta[k]));  // phi > 0 (tested); psi <= 1
+      }
+    ++rounds;
+    const double res_new = mg.evaluate(pot.u);
+    if (trace_enabled())
+      std::fprintf(stderr, "multigrid: linear round %d, %d BiCGStab its, residual %.3g\n", rounds, its, res_new);
+    if (!(res_new < res)) {
+      for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
+        if (mg.active[k]) pot.u[mg.cell_of[k]] = saved[k];
+      res = mg.evaluate(pot.u);
+      return false;
+    }
+    ++st.linear_rounds;
+    res = res_new;
+  }
+  return true;
+}
+
+// Newton until the residual is below opts.linear_switch_residual, then the
+// linear form; Newton to the end if the linear form fails. The same for a
+// warm start: the previous solution is exact away from a new obstacle, but
+// behind it U rises by nats, too far for the linear form's per-cell test
+// (measured: straight to the linear form, random512-10-0's re-solve failed
+// its 100 iterations and fell back to Newton).
+void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
+  st.iterations = 0;
+  st.linear_iterations = 0;
+  st.linear_rounds = 0;
+  if (opts.multigrid_method == MultigridMethod::Linear) {
+    PlanningOptions until = opts;
+    until.residual_tol = std::max(opts.residual_tol, opts.linear_switch_residual);
+    newton(mg, until, pot, st);
+    double res = st.residual;
+    if (linear_rounds(mg, opts, pot, st, res)) {
+      st.residual = res;
+      return;
+    }
+  }
+  newton(mg, opts, pot, st);
+}
 }  // namespace
 
 LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
@@ -488,15 +683,19 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
     const double ratio = m == 0 ? k / 4.0 : (2.0 - std::sqrt(std::max(0.0, 4.0 - double(m * k)))) / m;
     return ubar - std::log(ratio);
   };
-  std::vector<int> order;
-  order.reserve(mask.count_free());
-  std::vector<double> tentative(pot.u.size(), kInf);
+  const std::shared_ptr<MultigridCache> mg = take_cache();
+  std::vector<int>& order = mg->order;
+  order.clear();
+  std::vector<double>& tentative = mg->tentative;
+  tentative.assign(pot.u.size(), kInf);
   // A bucket queue (Dial's algorithm) instead of a binary heap: the order
   // only has to be increasing to within a bucket width for the guess to be
   // consistent, and it is several times cheaper. Keys below the current
   // bucket (a new valued neighbour can lower a guess) go into the current one.
   constexpr double kBucketWidth = 0.05;
-  std::vector<int> head, next, item;  // bucket -> first entry; entry -> next entry, cell
+  // bucket -> first entry; entry -> next entry, cell
+  std::vector<int>&head = mg->bucket_head, &next = mg->bucket_next, &item = mg->bucket_item;
+  head.clear(), next.clear(), item.clear();
   auto push = [&](double t, int c, std::size_t cur) {
     const std::size_t b = std::max(cur, std::size_t(t / kBucketWidth));
     if (b >= head.size()) head.resize(b + 1 + head.size() / 2, -1);
@@ -526,7 +725,6 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
       }
     }
   }
-  auto mg = std::make_shared<MultigridCache>();
   const double t_guess = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   mg->threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
   mg->build(mask, gi, order);
@@ -537,7 +735,7 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
   SolveStats st;
   st.solver = "multigrid";
   st.unknowns = mg->cell_of.size();
-  newton(*mg, opts, pot, st);
+  converge(*mg, opts, pot, st);
   pot.solver_cache = mg;
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (stats) *stats = st;
@@ -586,7 +784,7 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
   }
   st.unknowns = unknowns;
   mg->threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
-  newton(*mg, opts, pot, st);
+  converge(*mg, opts, pot, st);
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return st;
 }

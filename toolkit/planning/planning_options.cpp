@@ -5,7 +5,8 @@ namespace tagalong::planning {
 PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   cfg.allow_only({"robot_radius_m", "unknown_is_obstacle", "solver", "residual_tol", "max_sweeps",
                   "sor_omega", "threads", "step_cells", "resolve_budget_per_cell",
-                  "newton_max_steps", "newton_linear_rel", "newton_linear_iterations"});
+                  "newton_max_steps", "newton_linear_rel", "newton_linear_iterations", "multigrid_method", "linear_max_iterations",
+                  "linear_switch_residual"});
   PlanningOptions o;
   cfg.get("robot_radius_m", o.robot_radius_m);
   cfg.get("unknown_is_obstacle", o.unknown_is_obstacle);
@@ -23,6 +24,12 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   cfg.get("newton_max_steps", o.newton_max_steps);
   cfg.get("newton_linear_rel", o.newton_linear_rel);
   cfg.get("newton_linear_iterations", o.newton_linear_iterations);
+  const std::string method = cfg.get_or<std::string>("multigrid_method", "linear");
+  if (method == "linear") o.multigrid_method = MultigridMethod::Linear;
+  else if (method == "newton") o.multigrid_method = MultigridMethod::Newton;
+  else cfg.fail("multigrid_method", "expected 'linear' or 'newton', got '" + method + "'");
+  cfg.get("linear_max_iterations", o.linear_max_iterations);
+  cfg.get("linear_switch_residual", o.linear_switch_residual);
   if (!(o.robot_radius_m >= 0)) cfg.fail("robot_radius_m", "must be >= 0");
   if (!(o.residual_tol > 0 && o.residual_tol < 1)) cfg.fail("residual_tol", "must be in (0, 1)");
   if (o.max_sweeps < 1) cfg.fail("max_sweeps", "must be >= 1");
@@ -31,6 +38,8 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   if (!(o.resolve_budget_per_cell > 0)) cfg.fail("resolve_budget_per_cell", "must be > 0");
   if (o.newton_max_steps < 1) cfg.fail("newton_max_steps", "must be >= 1");
   if (!(o.newton_linear_rel > 0 && o.newton_linear_rel < 1)) cfg.fail("newton_linear_rel", "must be in (0, 1)");
+  if (!(o.linear_switch_residual > 0)) cfg.fail("linear_switch_residual", "must be > 0");
+  if (o.linear_max_iterations < 1) cfg.fail("linear_max_iterations", "must be >= 1");
   if (o.newton_linear_iterations < 1) cfg.fail("newton_linear_iterations", "must be >= 1");
   return o;
 }

@@ -7,6 +7,12 @@
 namespace tagalong::planning {
 
 enum class SolverKind { Multigrid, Direct, RedBlackSor };
+// How the multigrid solver handles the log-space equation: `Linear` solves its
+// exact linear form in phi = exp(U0 - U) around the initial guess U0 (one
+// hierarchy, one BiCGStab solve, a second round if rounding left residual);
+// `Newton` is inexact Newton on F(U) = 0 (a Galerkin product and an exp/log
+// pass per step).
+enum class MultigridMethod { Linear, Newton };
 
 struct PlanningOptions {
   double robot_radius_m = 0.25;     // obstacles are inflated by this much
@@ -33,6 +39,12 @@ struct PlanningOptions {
   // BiCGStab iterations per Newton step (inexact Newton: with the K-cycle one
   // is cheaper overall than solving each step accurately).
   int newton_linear_iterations = 1;
+  MultigridMethod multigrid_method = MultigridMethod::Linear;
+  // Linear form: BiCGStab iterations per round before re-linearising.
+  int linear_max_iterations = 100;
+  // Linear form: Newton steps first until the residual is below this (the
+  // linear form needs U0 good to O(1) in every cell).
+  double linear_switch_residual = 1e-2;
 
   static PlanningOptions from_yaml(const ConfigReader& cfg);
 };
