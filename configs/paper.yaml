@@ -126,6 +126,7 @@ mapping:
     settle_trans_m: 0.02
     settle_rot_rad: 0.004
     trim_fraction: 0.1
+    trim_by_surface_distance: true  # rank by distance to the reference's surface; by point distance it dropped one corridor wall's grazing part (rotation bias)
     cauchy_min_m: 0.01
     cauchy_gate_share: 0.25   # robust scale >= this share of the gate (annealing)
     converge_trans_m: 5.0e-4

@@ -126,3 +126,68 @@ TEST_CASE("PCL ICP baseline with 2-D estimation recovers a small known motion") 
   CHECK(trans_err_m(r.motion, truth) < 0.05);
   CHECK(rot_err_deg(r.motion, truth) < 1.0);  // point-to-point on 1 cm noise: biased, but close
 }
+
+TEST_CASE("PLICP trimming by surface distance leaves no rotation bias driving along an off-centre corridor") {
+  // A corridor 2 m wide, the robot 0.35 m off its centre line, stepping
+  // 3.5 cm per scan (a 10 Hz log): the far wall parts are seen at grazing
+  // angles, where a correct pair's point distance is large (beam spacing)
+  // while its distance to the wall is not. The truth has no rotation: the
+  // mean signed heading error over many noisy pairs is the matcher's bias,
+  // which a trajectory adds up scan after scan.
+  const auto s = scene::corridor_scene(80.0, 2.0);
+  scene::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  spec.range_max_m = 30.0;
+  const Pose2 truth(0.035, 0.0, 0.0);
+  auto mean_signed_rot_deg = [&](bool by_surface) {
+    PlIcpOptions opt;
+    opt.trim_by_surface_distance = by_surface;
+    Rng rng(11);
+    double sum = 0;
+    const int n = 40;
+    for (int k = 0; k < n; ++k) {
+      const Pose2 a(-10.0 + 0.035 * k, -0.35, 0.0);
+      const ScanPoints ref = prepare_scan(scene::cast_scan(s, a, spec, &rng));
+      const ScanPoints cur = prepare_scan(scene::cast_scan(s, a * truth, spec, &rng));
+      const PlIcpResult r = match_plicp(ref, cur, truth, opt);
+      REQUIRE(r.ok);
+      sum += wrap_angle(r.motion.theta_rad - truth.theta_rad) / kDeg;
+    }
+    return sum / n;
+  };
+  const double by_surface = mean_signed_rot_deg(true), by_point = mean_signed_rot_deg(false);
+  MESSAGE("mean signed heading error per pair: by surface distance " << by_surface << " deg, by point distance "
+                                                                      << by_point << " deg");
+  CHECK(std::abs(by_surface) < 0.003);  // < 0.3 deg over 100 scans
+  CHECK(std::abs(by_point) > 2 * std::abs(by_surface));
+}
+
+TEST_CASE("prepare_scan: a wall point's surface reaches half-way to its neighbours, and not past the wall's end") {
+  // A wall x = 2 m seen by a 1-deg scan; the beams hitting it are evenly
+  // spaced in angle, so the spacing along the wall grows as 1/cos^2.
+  LaserScan scan;
+  scan.angle_min_rad = -30 * kDeg;
+  scan.angle_increment_rad = 1 * kDeg;
+  scan.range_max_m = 10.0f;
+  for (int i = 0; i <= 60; ++i) {
+    const double a = scan.angle_min_rad + i * scan.angle_increment_rad;
+    scan.ranges_m.push_back(float(2.0 / std::cos(a)));
+  }
+  scan.sanitize();
+  const ScanPoints sp = prepare_scan(scan);
+  REQUIRE(sp.size() == 61);
+  for (std::size_t k = 1; k + 1 < sp.size(); ++k) {
+    REQUIRE(sp.has_normal[k]);
+    // Tangent t = (-n.y, n.x) runs along the wall (+y or -y, whichever the normal's sign gives).
+    const Eigen::Vector2d t(-sp.normal[k].y(), sp.normal[k].x());
+    const double to_next = t.dot(sp.pts[k + 1] - sp.pts[k]), to_prev = t.dot(sp.pts[k - 1] - sp.pts[k]);
+    const double pos = to_next > 0 ? to_next : to_prev, neg = to_next > 0 ? -to_prev : -to_next;
+    CHECK(sp.reach_pos_m[k] == doctest::Approx(0.5 * pos).epsilon(1e-4));
+    CHECK(sp.reach_neg_m[k] == doctest::Approx(0.5 * neg).epsilon(1e-4));
+  }
+  // The wall's last point reaches nowhere beyond the wall's end.
+  const std::size_t e = sp.size() - 1;
+  REQUIRE(sp.has_normal[e]);
+  CHECK(std::min(sp.reach_pos_m[e], sp.reach_neg_m[e]) == 0.0f);
+  CHECK(std::max(sp.reach_pos_m[e], sp.reach_neg_m[e]) > 0.0f);
+}

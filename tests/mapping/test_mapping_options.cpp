@@ -30,6 +30,7 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.icp.settle_trans_m == d.icp.settle_trans_m);
   CHECK(o.icp.settle_rot_rad == d.icp.settle_rot_rad);
   CHECK(o.icp.trim_fraction == d.icp.trim_fraction);
+  CHECK(o.icp.trim_by_surface_distance == d.icp.trim_by_surface_distance);
   CHECK(o.icp.cauchy_min_m == d.icp.cauchy_min_m);
   CHECK(o.icp.cauchy_gate_share == d.icp.cauchy_gate_share);
   CHECK(o.icp.converge_trans_m == d.icp.converge_trans_m);

@@ -19,7 +19,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   p.get("normal_max_gap_m", o.points.normal_max_gap_m);
   p.get("normal_max_flatness", o.points.normal_max_flatness);
   const ConfigReader i = c.child("icp");
-  i.allow_only({"max_iterations", "max_corr_dist_start_m", "max_corr_dist_end_m", "gate_shrink", "settle_trans_m", "settle_rot_rad", "trim_fraction",
+  i.allow_only({"max_iterations", "max_corr_dist_start_m", "max_corr_dist_end_m", "gate_shrink", "settle_trans_m", "settle_rot_rad", "trim_fraction", "trim_by_surface_distance",
                 "cauchy_min_m", "cauchy_gate_share", "converge_trans_m", "converge_rot_rad", "min_correspondences",
                 "min_inlier_fraction", "good_inlier_fraction", "hypothesis_rot_step_deg", "hypothesis_rot_count",
                 "hypothesis_early_stop",
@@ -32,6 +32,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   i.get("settle_trans_m", o.icp.settle_trans_m);
   i.get("settle_rot_rad", o.icp.settle_rot_rad);
   i.get("trim_fraction", o.icp.trim_fraction);
+  i.get("trim_by_surface_distance", o.icp.trim_by_surface_distance);
   i.get("cauchy_min_m", o.icp.cauchy_min_m);
   i.get("cauchy_gate_share", o.icp.cauchy_gate_share);
   i.get("converge_trans_m", o.icp.converge_trans_m);

@@ -12,7 +12,7 @@ namespace {
 
 struct Pair {
   int cur = 0, ref = 0;
-  double dist2 = 0;   // point-to-point, for gating and trimming
+  double trim2 = 0;   // squared rank for trimming (surface or point distance)
   double resid = 0;   // signed point-to-line
 };
 
@@ -105,7 +105,16 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
       const int k = nearest_in_angular_order(ref, mount_inv, y, gate, d2, hint[i]);
       hint[i] = k;
       if (k < 0 || !ref.has_normal[k]) continue;
-      pairs.push_back({int(i), k, d2, ref.normal[k].dot(y - ref.pts[k])});
+      const Eigen::Vector2d& n = ref.normal[k];
+      const Eigen::Vector2d off = y - ref.pts[k];
+      const double resid = n.dot(off);
+      double trim2 = d2;
+      if (opt.trim_by_surface_distance) {
+        const double along = n.x() * off.y() - n.y() * off.x();  // t . off, t = (-n.y, n.x)
+        const double beyond = std::max(0.0, std::abs(along) - double(along > 0 ? ref.reach_pos_m[k] : ref.reach_neg_m[k]));
+        trim2 = resid * resid + beyond * beyond;
+      }
+      pairs.push_back({int(i), k, trim2, resid});
     }
     if (int(pairs.size()) < opt.min_correspondences) {
       res.failure = "too few correspondences (" + std::to_string(pairs.size()) + ")";
@@ -113,12 +122,12 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
       res.motion = T;
       return res;
     }
-    // Trim the worst pairs by point distance.
+    // Trim the worst pairs.
     const std::size_t keep = std::max<std::size_t>(
         std::size_t(opt.min_correspondences), std::size_t(std::ceil(pairs.size() * (1.0 - opt.trim_fraction))));
     if (keep < pairs.size()) {
       std::nth_element(pairs.begin(), pairs.begin() + keep, pairs.end(),
-                       [](const Pair& a, const Pair& b) { return a.dist2 < b.dist2; });
+                       [](const Pair& a, const Pair& b) { return a.trim2 < b.trim2; });
       pairs.resize(keep);
     }
     absres.resize(pairs.size());

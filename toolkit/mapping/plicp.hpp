@@ -29,7 +29,15 @@ struct PlIcpOptions {
   double gate_shrink = 0.5;           // factor of the gate each time the pose settles
   double settle_trans_m = 0.02;        // step below both: settled at this gate
   double settle_rot_rad = 0.004;
-  double trim_fraction = 0.1;          // worst share of gated pairs dropped
+  double trim_fraction = 0.1;          // worst share of gated pairs dropped...
+  // ...ranked by the distance to the reference's surface (true: the
+  // point-to-line residual, plus how far the point lies beyond the surface's
+  // end, ScanPoints::reach_*) or by the point-to-point distance (false). The
+  // point distance of a correct pair grows with the beam spacing on a wall
+  // seen at a grazing angle, so ranking by it drops the far part of one
+  // corridor wall more than the other's: a rotation bias that adds up scan
+  // after scan (the simulated corridors drifted ~0.01 deg per scan).
+  bool trim_by_surface_distance = true;
   double cauchy_min_m = 0.01;          // floor of the robust scale (scaled to 1.5 x median residual)
   double cauchy_gate_share = 0.25;     // ...and not below this share of the current gate
   double converge_trans_m = 5e-4;      // step below both: converged

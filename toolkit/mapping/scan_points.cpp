@@ -28,6 +28,8 @@ ScanPoints prepare_scan(const LaserScan& scan, const ScanPointsOptions& opt) {
   const std::size_t n = sp.pts.size();
   sp.normal.assign(n, Eigen::Vector2d::Zero());
   sp.has_normal.assign(n, 0);
+  sp.reach_pos_m.assign(n, 0.0f);
+  sp.reach_neg_m.assign(n, 0.0f);
   const double inc = std::abs(sp.angle_increment_rad);
   for (std::size_t k = 0; k < n; ++k) {
     // Neighbours in beam order on the same surface: consecutive points whose
@@ -35,6 +37,7 @@ ScanPoints prepare_scan(const LaserScan& scan, const ScanPointsOptions& opt) {
     Eigen::Vector2d sum = sp.pts[k];
     Eigen::Matrix2d sq = sp.pts[k] * sp.pts[k].transpose();
     int count = 1;
+    long first_neighbour[2] = {-1, -1};
     for (int dir : {-1, 1}) {
       std::size_t prev = k;
       for (int s = 1; s <= opt.normal_half_window; ++s) {
@@ -43,6 +46,7 @@ ScanPoints prepare_scan(const LaserScan& scan, const ScanPointsOptions& opt) {
         if (std::abs(sp.beam[j] - sp.beam[prev]) > 2) break;  // a hole in the scan
         const double gap = opt.normal_max_gap_m + 3.0 * sp.range_m[j] * inc;
         if ((sp.pts[j] - sp.pts[prev]).norm() > gap) break;
+        if (s == 1) first_neighbour[dir > 0] = j;
         sum += sp.pts[j];
         sq += sp.pts[j] * sp.pts[j].transpose();
         ++count;
@@ -57,6 +61,13 @@ ScanPoints prepare_scan(const LaserScan& scan, const ScanPointsOptions& opt) {
     if (!(l1 > 0) || l0 / l1 > opt.normal_max_flatness) continue;
     sp.normal[k] = es.eigenvectors().col(0).normalized();
     sp.has_normal[k] = 1;
+    const Eigen::Vector2d t(-sp.normal[k].y(), sp.normal[k].x());
+    for (const long j : first_neighbour) {
+      if (j < 0) continue;
+      const double along = t.dot(sp.pts[std::size_t(j)] - sp.pts[k]);
+      float& reach = along > 0 ? sp.reach_pos_m[k] : sp.reach_neg_m[k];
+      reach = std::max(reach, float(0.5 * std::abs(along)));
+    }
   }
   return sp;
 }

@@ -28,6 +28,11 @@ struct ScanPoints {
   std::vector<int> point_of_beam;       // beam -> point index, -1 when invalid
   std::vector<Eigen::Vector2d> normal;  // unit normal in base frame (valid where has_normal)
   std::vector<std::uint8_t> has_normal;
+  // Where has_normal: how far the point's surface reaches along the tangent
+  // t = (-n.y, n.x) each way, half the gap to the same-surface neighbour on
+  // that side (0 at a surface's end). A matched point within this reach lies
+  // on the surface; beyond it, it is off the surface's end.
+  std::vector<float> reach_pos_m, reach_neg_m;
   std::size_t size() const { return pts.size(); }
 };
 
