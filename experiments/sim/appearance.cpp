@@ -89,9 +89,14 @@ Appearance choose_appearance(const Scenario& s, const std::string& pos_dir, std:
       } else {
         // A crop drawn from the seed, not used by anyone else in this log,
         // whose cut-out worked (a third of grabCut results are not a person).
+        // Cyclists are skipped by name without counting as a try: their crops
+        // sort together (a block of ~150 in INRIA's pos folder), which would
+        // otherwise exhaust the tries and leave the person procedural.
         std::size_t k = std::size_t(derive_seed(seed, 41, i) % crops.size());
-        for (std::size_t tries = 0; tries < 40 && !st.cutout; ++tries, k = (k + 1) % crops.size()) {
-          if (used.count(crops[k])) continue;
+        for (std::size_t tries = 0, seen = 0; tries < 40 && seen < crops.size() && !st.cutout;
+             ++seen, k = (k + 1) % crops.size()) {
+          if (used.count(crops[k]) || is_cyclist_crop(crops[k])) continue;
+          ++tries;
           auto c = inria_cutout(crops[k]);
           if (usable(*c)) st.cutout = c;
         }

@@ -170,6 +170,10 @@ double mask_symmetry(const cv::Mat& m) {
   return hi > 0 ? std::min(left, right) / hi : 0;
 }
 
+bool is_cyclist_crop(const std::string& name) {
+  return fs::path(name).filename().string().rfind("person_and_bike", 0) == 0;
+}
+
 bool usable(const Cutout& c) {
   // A person standing or walking is tall and narrow: most of the ~96 px
   // person's height, at most half as wide as tall (wider cuts hold a
@@ -177,7 +181,7 @@ bool usable(const Cutout& c) {
   if (c.bgra.empty() || c.bgra.rows < 78 || c.bgra.cols < 16 || 2 * c.bgra.cols > c.bgra.rows ||
       !(c.coverage > 0.12 && c.coverage < 0.5))
     return false;
-  if (c.source.rfind("person_and_bike", 0) == 0) return false;  // INRIA's own label for cyclists
+  if (is_cyclist_crop(c.source)) return false;  // INRIA's own label for cyclists
   return mask_symmetry(c.bgra) >= 0.2;
 }
 

@@ -45,6 +45,9 @@ std::shared_ptr<const Cutout> inria_cutout(const std::string& crop_path);
 // person) are lopsided. 0 for an empty mask.
 double mask_symmetry(const cv::Mat& bgra);
 
+// INRIA's cyclist crops (person_and_bike_*), by file name.
+bool is_cyclist_crop(const std::string& name);
+
 // Whether a cut-out is good enough to show: not a failed cut (tiny or flat),
 // not a cyclist (INRIA's person_and_bike_* crops: the bike is in the mask, and
 // a bike is not what the robot follows) and not lopsided (mask_symmetry <

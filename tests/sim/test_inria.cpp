@@ -2,9 +2,12 @@
 // upright figures. The cutting and drawing are tested on a synthetic crop
 // (no data needed); the real crops where ../shared/data/inria/pos exists.
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <doctest/doctest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
@@ -302,4 +305,31 @@ TEST_CASE("An obstacle in the target's own colours: the cut-out's patchwork, ren
   const cv::Vec3b worn = centre_px(CameraRenderer(f.world, *f.grid, f.cam, 0.0, 1));
   CHECK(worn[0] > 150);
   CHECK(worn[2] < 90);
+}
+
+TEST_CASE("Drawing crops skips a long block of cyclists instead of giving up") {
+  // 45 cyclist crops sort after the one usable crop: from any start the draw
+  // must reach it (before, 40 tries inside the block left the target procedural).
+  test::TempDir tmp("inria-bikes");
+  const std::string pos = tmp.file("pos");
+  std::filesystem::create_directories(pos);
+  const char* had = std::getenv("TAGALONG_CACHE");
+  const std::string saved = had ? had : "";
+  setenv("TAGALONG_CACHE", tmp.file("cache").c_str(), 1);
+  const cv::Mat crop = synthetic_crop();
+  cv::imwrite(pos + "/crop_a.png", crop);
+  for (int b = 0; b < 45; ++b) cv::imwrite(pos + "/person_and_bike_" + std::to_string(100 + b) + "a.png", crop);
+  const std::string people =
+      "  - {role: target, appearance: inria, clothes: {shirt: [200, 30, 30]},"
+      " path: [{x_m: 2.0, y_m: 0.0}, {x_m: 6.0, y_m: 0.0, speed_mps: 0.35}]}\n";
+  const Scenario s = load_scenario(scenario(tmp, people));
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    std::vector<Obstacle> none;
+    const Appearance look = choose_appearance(s, pos, seed, none);
+    CHECK(look.labels[0] == "inria:crop_a.png");
+  }
+  CHECK(is_cyclist_crop("/x/person_and_bike_030a.png"));
+  CHECK_FALSE(is_cyclist_crop("crop001001a.png"));
+  if (had) setenv("TAGALONG_CACHE", saved.c_str(), 1);
+  else unsetenv("TAGALONG_CACHE");
 }

@@ -132,19 +132,24 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
     for (std::size_t i = 0; i < n; ++i) rows[i] = Eigen::Index(i);
   }
   out.stat_points = rows.size();
-  const Eigen::MatrixXd Sr = S(rows, Eigen::all);
+  const bool every_point = rows.size() == n;  // no copies then (the default)
+  Eigen::MatrixXd Sr;
+  if (!every_point) Sr = S(rows, Eigen::all);
+  const Eigen::MatrixXd& Ss = every_point ? S : Sr;
   // Eq. 13-15: standardise.
   Eigen::MatrixXd Z(Eigen::Index(n), m);
   for (int a = 0; a < m; ++a) {
-    const double mean = Sr.col(a).mean();
-    const double sd = std::sqrt((Sr.col(a).array() - mean).square().mean());
+    const double mean = Ss.col(a).mean();
+    const double sd = std::sqrt((Ss.col(a).array() - mean).square().mean());
     Z.col(a) = sd > 1e-12 * std::max(1.0, std::abs(mean)) ? Eigen::VectorXd((S.col(a).array() - mean) / sd)
                                                             : Eigen::VectorXd::Zero(Eigen::Index(n));
   }
   // Eq. 16: covariance of the standardised values (their means over the
   // statistics' points are 0).
-  const Eigen::MatrixXd Zr = Z(rows, Eigen::all);
-  const Eigen::MatrixXd cov = (Zr.transpose() * Zr) / double(rows.size());
+  Eigen::MatrixXd Zr;
+  if (!every_point) Zr = Z(rows, Eigen::all);
+  const Eigen::MatrixXd& Zs = every_point ? Z : Zr;
+  const Eigen::MatrixXd cov = (Zs.transpose() * Zs) / double(rows.size());
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
   // Which component: every cue is a person likelihood (higher = more
   // person-like), so the integrated value is read along the component that
