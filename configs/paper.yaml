@@ -148,6 +148,15 @@ mapping:
     max_corr_dist_m: 0.5
     transformation_epsilon: 1.0e-8
     fitness_epsilon: 1.0e-6
+  fusion:                     # our ICP's match fused with trusted odometry by covariances fitted to the log
+    enabled: false            # off: on it improved ATE on Radish (f079 2.09->0.93 m, edmonton 0.77->0.32, fhw 2.38->1.88)
+                              # but left RPE/gross as they were, cost ~0.1 ms/pair and lost walls on simulated logs (7 -> 6 of 12 >= 98 %):
+                              # the innovations cannot tell the odometry's heading drift from the match's own slide
+    min_pairs: 30             # innovations before the first fit (until then the match alone)
+    refit_every: 50
+    window: 200               # most recent innovations per fit
+    student_dof: 3.0          # heavy-tailed innovations: wrong locks and slips do not drag the fit
+    gate_chi2: 16.27          # 3-DoF chi-square 99.9 %: beyond it, the match alone
   grid:
     resolution_m: 0.05        # the issue's default
     log_odds_hit: 0.85

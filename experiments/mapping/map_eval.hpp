@@ -19,6 +19,8 @@ struct MethodEval {
   mapping::TrajectoryWarnings warnings;
   std::vector<Pose2> poses;                   // the estimated trajectory
   std::vector<mapping::PairReport> reports;   // per pair, when matched
+  mapping::NoiseModel noise;                  // icp: fitted match scale and odometry variances
+  std::size_t fused = 0, fusion_gated = 0;
 };
 
 struct LogEval {

@@ -2,6 +2,7 @@
 // dead reckoning, our ICP and PCL's ICP against the logs' reference poses,
 // with time per scan pair, all in one run (the mapping benchmark).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -84,6 +85,19 @@ int run_map_eval(const MapEvalOptions& o) {
                     m.name.c_str(), m.rpe1.trans_mean_m, m.rpe1.trans_rms_m, m.rpe1.rot_mean_deg,
                     m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
                     m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg, m.iterations_mean);
+    }
+    if (le.methods.size() > 1 && le.methods[1].noise.fitted) {
+      const auto& m = le.methods[1];
+      jl["icp_fusion"] = {{"fused_pairs", m.fused},
+                          {"gated_pairs", m.fusion_gated},
+                          {"match_cov_scale", m.noise.kappa},
+                          {"odometry_sigma", {std::sqrt(m.noise.odometry_var(0)), std::sqrt(m.noise.odometry_var(1)),
+                                              std::sqrt(m.noise.odometry_var(2)) * 180.0 / M_PI}}};
+      if (!o.json)
+        std::printf("icp fused with odometry at %zu pairs (%zu outside the gate); last fit: match covariance x %.3g, "
+                    "odometry sigma %.2g m, %.2g m, %.3g deg per step\n",
+                    m.fused, m.fusion_gated, m.noise.kappa, std::sqrt(m.noise.odometry_var(0)),
+                    std::sqrt(m.noise.odometry_var(1)), std::sqrt(m.noise.odometry_var(2)) * 180.0 / M_PI);
     }
     if (!le.reference_suspect.empty() || le.icp_rpe1_reference_consistent.pairs > 0) {
       const auto& c = le.icp_rpe1_reference_consistent;

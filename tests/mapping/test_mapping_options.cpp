@@ -23,6 +23,12 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.grid.see_through_margin_m == d.grid.see_through_margin_m);
   CHECK(o.grid.min_see_through == d.grid.min_see_through);
   CHECK(o.grid.margin_m == d.grid.margin_m);
+  CHECK(o.fusion.enabled == d.fusion.enabled);
+  CHECK(o.fusion.min_pairs == d.fusion.min_pairs);
+  CHECK(o.fusion.refit_every == d.fusion.refit_every);
+  CHECK(o.fusion.window == d.fusion.window);
+  CHECK(o.fusion.student_dof == d.fusion.student_dof);
+  CHECK(o.fusion.gate_chi2 == d.fusion.gate_chi2);
   CHECK(o.icp.max_iterations == d.icp.max_iterations);
   CHECK(o.icp.max_corr_dist_start_m == d.icp.max_corr_dist_start_m);
   CHECK(o.icp.max_corr_dist_end_m == d.icp.max_corr_dist_end_m);

@@ -4,7 +4,7 @@ namespace tagalong::mapping {
 
 MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   MappingOptions o;
-  c.allow_only({"points", "icp", "pcl_icp", "grid", "odometry_jump_m", "odometry_jump_deg", "max_correction_m",
+  c.allow_only({"points", "icp", "pcl_icp", "grid", "odometry_jump_m", "odometry_jump_deg", "fusion", "max_correction_m",
                 "max_correction_deg", "strong_match_residual_m", "strong_match_inlier_fraction"});
   c.get("odometry_jump_m", o.odometry_jump_m);
   c.get("odometry_jump_deg", o.odometry_jump_deg);
@@ -59,6 +59,19 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   b.get("max_corr_dist_m", o.pcl_icp.max_corr_dist_m);
   b.get("transformation_epsilon", o.pcl_icp.transformation_epsilon);
   b.get("fitness_epsilon", o.pcl_icp.fitness_epsilon);
+  const ConfigReader f = c.child("fusion");
+  f.allow_only({"enabled", "min_pairs", "refit_every", "window", "student_dof", "gate_chi2"});
+  f.get("enabled", o.fusion.enabled);
+  f.get("min_pairs", o.fusion.min_pairs);
+  f.get("refit_every", o.fusion.refit_every);
+  f.get("window", o.fusion.window);
+  f.get("student_dof", o.fusion.student_dof);
+  f.get("gate_chi2", o.fusion.gate_chi2);
+  if (o.fusion.min_pairs < 4) f.fail("min_pairs", "must be at least 4");
+  if (o.fusion.window < o.fusion.min_pairs) f.fail("window", "must be at least min_pairs");
+  if (o.fusion.refit_every < 1) f.fail("refit_every", "must be at least 1");
+  if (!(o.fusion.student_dof > 0)) f.fail("student_dof", "must be positive");
+  if (!(o.fusion.gate_chi2 > 0)) f.fail("gate_chi2", "must be positive");
   const ConfigReader g = c.child("grid");
   g.allow_only({"resolution_m", "log_odds_hit", "log_odds_free", "log_odds_min", "log_odds_max", "occupied_above",
                 "free_below", "max_map_range_m", "max_range_clear_m", "see_through_margin_m", "min_see_through",

@@ -3,6 +3,7 @@
 // (configs/paper.yaml). Defaults equal that file.
 #include "core/config.hpp"
 #include "mapping/log_odds_map.hpp"
+#include "mapping/odometry_fusion.hpp"
 #include "mapping/pcl_icp.hpp"
 #include "mapping/plicp.hpp"
 #include "mapping/scan_points.hpp"
@@ -14,6 +15,7 @@ struct MappingOptions {
   PlIcpOptions icp;
   PclIcpOptions pcl_icp;
   OccupancyOptions grid;
+  FusionOptions fusion;  // our ICP's match fused with trusted odometry
   // An odometry increment beyond either bound between two scans is a jump
   // (wrap-around, reset, bad record): warned and not trusted as a seed.
   double odometry_jump_m = 3.0;

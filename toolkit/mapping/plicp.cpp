@@ -254,6 +254,16 @@ PlIcpResult run_once(const ScanPoints& ref, const ScanPoints& cur, const Pose2& 
   if (inl > 0) res.residual_m = std::sqrt(sr2 / inl);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(H_last);
   res.information_eigenvalues = es.eigenvalues();
+  {
+    // H_last is in the step's left perturbation (dx, dy, dtheta * L) of T;
+    // (x, y, theta) of T move by A * (dx, dy, dtheta).
+    const Eigen::Vector3d lam = es.eigenvalues().cwiseMax(1e-9 * std::max(es.eigenvalues()(2), 1e-12));
+    const Eigen::Matrix3d cov_scaled = es.eigenvectors() * lam.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+    Eigen::Matrix3d A;
+    A << 1, 0, -T.y_m / L_used, 0, 1, T.x_m / L_used, 0, 0, 1 / L_used;
+    const double s2 = std::max(res.residual_m * res.residual_m, 1e-8);
+    res.covariance = s2 * A * cov_scaled * A.transpose();
+  }
   res.degenerate = degenerate;
   if (degenerate) res.degenerate_direction = es.eigenvectors().col(0);
   if (inl < opt.min_correspondences || res.inlier_fraction < opt.min_inlier_fraction) {

@@ -72,6 +72,13 @@ struct PlIcpResult {
   int correspondences = 0;
   Eigen::Vector3d information_eigenvalues = Eigen::Vector3d::Zero();  // ascending, (m, m, rad*L) scaled
   Eigen::Vector3d degenerate_direction = Eigen::Vector3d::Zero();     // (x, y, theta*L), unit
+  // Covariance of (x_m, y_m, theta_rad) of `motion` as least squares gives
+  // it: residual_m^2 times the inverse point-to-line Hessian at the final
+  // pose (Censi's estimate with the correspondences held fixed). It has the
+  // right shape (large along a corridor) but not a calibrated scale: the
+  // residuals are not independent (shared neighbours in the line fits) and
+  // wrong pairs are not in it. mapping/odometry_fusion.hpp fits the scale.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   std::string failure;     // why not ok
 };
 

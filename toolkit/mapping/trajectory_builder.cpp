@@ -92,6 +92,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
     res.reports.assign(n, PairReport());
     double ms = 0;
     long iters = 0;
+    OdometryFusion fusion(opt.fusion);
     for (std::size_t k = 0; k < n; ++k) {
       const double t0 = thread_cpu_ms();
       const std::vector<Eigen::Vector2d> people = tracked_people ? tracked_people(k) : std::vector<Eigen::Vector2d>{};
@@ -106,6 +107,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         const Pose2 seed = trusted[k] || k < 2 ? odo[k] : res.increments[k - 1];
         Pose2 u = seed;
         bool ok = false;
+        Eigen::Matrix3d match_cov = Eigen::Matrix3d::Constant(NAN);
         const bool enough = int(cur.size()) >= opt.icp.min_correspondences &&
                             int(prev.size()) >= opt.icp.min_correspondences;
         if (!enough) {
@@ -122,6 +124,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
           rep.inlier_fraction = r.inlier_fraction;
           rep.residual_m = r.residual_m;
           rep.failure = r.failure;
+          match_cov = r.covariance;
           if (r.ok) {
             u = r.motion;
             ok = true;
@@ -154,6 +157,13 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             ok = false;
           }
         }
+        if (ok && matcher == Matcher::PlIcp && trusted[k]) {
+          const double t1 = thread_cpu_ms();
+          const FusedStep f = fusion.step(u, match_cov, odo[k]);
+          u = f.motion;
+          rep.fused = f.fused;
+          ms += thread_cpu_ms() - t1;
+        }
         if (!ok && enough) ++res.warnings.match_failed;
         rep.matched = ok;
         res.increments[k] = u;
@@ -161,6 +171,9 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
       prev = std::move(cur);
     }
     res.match_ms = ms;
+    res.noise = fusion.model();
+    res.fused = fusion.fused();
+    res.fusion_gated = fusion.gated();
     res.iterations_mean = res.pairs ? double(iters) / double(res.pairs) : 0.0;
   }
   for (std::size_t k = 1; k < n; ++k) res.poses[k] = res.poses[k - 1] * res.increments[k];

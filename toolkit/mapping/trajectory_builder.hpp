@@ -29,6 +29,7 @@ struct TrajectoryWarnings {
 struct PairReport {
   bool matched = false;     // the match was used (ok and within the correction bounds)
   bool degenerate = false;
+  bool fused = false;       // fused with the odometry increment (mapping/odometry_fusion.hpp)
   int hypotheses = 0, iterations = 0;
   double inlier_fraction = 0, residual_m = 0;
   std::string failure;      // why the step fell back to odometry
@@ -44,6 +45,8 @@ struct TrajectoryResult {
   TrajectoryWarnings warnings;
   std::vector<std::string> messages;  // first few warnings in words
   std::vector<PairReport> reports;    // per scan k >= 1 (size = poses.size(); PLICP / PCL only)
+  NoiseModel noise;                   // PLICP: the last fit of match scale and odometry variances
+  std::size_t fused = 0, fusion_gated = 0;
   double ms_per_pair() const { return pairs ? match_ms / double(pairs) : 0.0; }
 };
 
