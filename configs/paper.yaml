@@ -181,3 +181,17 @@ planning:
   newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-12 are needed)
   newton_linear_rel: 1.0e-3   # multigrid: a Newton step that is redone (it blew the residual up) is solved to this relative residual
   newton_linear_iterations: 1 # multigrid: BiCGStab iterations per Newton step otherwise (inexact Newton; our choice, tuned for speed)
+
+# --- control: follow and return controllers (sections 2, 5) ---
+control:
+  # The paper gives the Pioneer 3's top speed (400 mm/s) and no control law;
+  # the laws are toolkit/control's: v = speed_gain (d - follow_distance_m)
+  # cos(bearing), w = turn_gain bearing while following; pure pursuit home.
+  max_speed_mps: 0.4        # the paper's Pioneer 3
+  max_turn_radps: 1.0       # our choice
+  max_accel_mps2: 0.5       # our choice
+  follow_distance_m: 1.5    # our choice: the paper follows "at a distance"
+  speed_gain: 0.8           # our choice; a person walking at v is followed at follow_distance_m + v / speed_gain
+  turn_gain: 1.5            # our choice
+  return_lookahead_m: 0.5   # our choice: two robot radii
+  goal_tolerance_m: 0.1     # our choice: home within 10 cm of the path's end

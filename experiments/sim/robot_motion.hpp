@@ -1,22 +1,21 @@
 #pragma once
 // The simulated Pioneer 3: a differential-drive base that follows the true
-// target with a pursuit law (the tracker-driven loop comes later), can drive
-// back along its own path, and reports odometry with wheel slip and drift.
+// target with toolkit/control's follow law (`tagalong mission` closes the
+// loop through the tracker instead), can drive back along its own path, and
+// reports odometry with wheel slip and drift.
 #include <vector>
 
+#include "control/control_options.hpp"
+#include "control/path_follower.hpp"
+#include "control/twist.hpp"
 #include "core/pose2.hpp"
 #include "core/rng.hpp"
 
 namespace tagalong::sim {
 
-struct RobotOptions {
-  double max_speed_mps = 0.4;      // Pioneer 3, the paper's 400 mm/s
-  double max_turn_radps = 1.0;     // our choice; the paper gives none
-  double max_accel_mps2 = 0.5;     // our choice
-  double follow_distance_m = 1.5;  // our choice: the paper follows at "a distance"
-  double speed_gain = 0.8;         // v = k (d - d_follow)
-  double turn_gain = 1.5;          // w = k * bearing
-  double return_lookahead_m = 0.5; // pure pursuit on the way back
+// The follow and return laws are toolkit/control's, the code the robot runs;
+// the simulated base adds its wheel base.
+struct RobotOptions : control::ControlOptions {
   double wheel_base_m = 0.33;      // Pioneer 3-DX
 };
 
@@ -45,17 +44,18 @@ class RobotMotion {
   double v_mps() const { return v_; }
   double w_radps() const { return w_; }
   const RobotOptions& options() const { return o_; }
+  // One step of an outside command (the mission's), within the base's limits.
+  void drive(const control::Twist& cmd, double dt_s);
 
  private:
-  void apply(double v_cmd, double w_cmd, double dt_s);
   Pose2 pose_, odom_;
   double v_ = 0, w_ = 0;
   RobotOptions o_;
   OdometryNoise n_;
   Rng rng_;
-  std::vector<Eigen::Vector2d> trail_;  // true positions, for the way back (then the way back itself)
+  std::vector<Eigen::Vector2d> trail_;  // true positions, for the way back
+  control::PathFollower follower_;
   Eigen::Vector2d home_;
-  std::size_t return_index_ = 0;
   bool returning_ = false;
 };
 
