@@ -195,3 +195,18 @@ control:
   turn_gain: 1.5            # our choice
   return_lookahead_m: 0.5   # our choice: two robot radii
   goal_tolerance_m: 0.1     # our choice: home within 10 cm of the path's end
+
+# --- mission: the robot's runtime loop (toolkit/robot; `tagalong mission`) ---
+mission:
+  # The paper re-solves the potential when "an obstacle appears" (section 5)
+  # and says no more; how a new obstacle is told from a passer-by is ours.
+  new_obstacle_max_range_m: 4.0     # our choice: returns nearer than this count
+  new_obstacle_wall_margin_m: 0.15  # our choice: 3 cells from walls, above the way back's dead-reckoning drift
+  new_obstacle_persist_scans: 8     # our choice: a cell hit in 8 of the last 10 scans (1 s at 10 Hz) stays: a walker moves on
+  new_obstacle_window_scans: 10
+  new_obstacle_path_margin_m: 0.1   # our choice: re-solve when a new obstacle comes within robot radius + this of the path ahead
+  localize_on_return: true          # our choice: each return scan aligned (PLICP) to a virtual scan of the map; false = dead reckoning
+  localize_max_correction_m: 0.3    # our choice: a per-scan correction beyond this is a wrong lock
+  localize_max_correction_deg: 10.0
+  localize_max_range_m: 4.0         # our choice: only near returns are matched (far ones, seen the other way round, pull a corridor's length onto map artefacts)
+  footprint_radius_m: 0.25          # our choice: the Pioneer 3's half-width; the robot's footprint on the way out is free

@@ -9,32 +9,11 @@
 #include "core/error.hpp"
 #include "io/map_io.hpp"
 #include "experiments/mapping/removal_check.hpp"
+#include "mapping/grid_crop.hpp"
 #include "mapping/log_odds_map.hpp"
 
 namespace tagalong {
 namespace fs = std::filesystem;
-
-OccupancyGrid crop_to_known(const OccupancyGrid& g, int pad) {
-  int x0 = g.width, y0 = g.height, x1 = -1, y1 = -1;
-  for (int iy = 0; iy < g.height; ++iy)
-    for (int ix = 0; ix < g.width; ++ix)
-      if (g.at(ix, iy) != Cell::Unknown) {
-        x0 = std::min(x0, ix);
-        x1 = std::max(x1, ix);
-        y0 = std::min(y0, iy);
-        y1 = std::max(y1, iy);
-      }
-  if (x1 < 0) return g;
-  x0 = std::max(0, x0 - pad);
-  y0 = std::max(0, y0 - pad);
-  x1 = std::min(g.width - 1, x1 + pad);
-  y1 = std::min(g.height - 1, y1 + pad);
-  OccupancyGrid out(x1 - x0 + 1, y1 - y0 + 1, g.resolution_m);
-  out.origin_m = g.origin_m + g.resolution_m * Eigen::Vector2d(x0, y0);
-  for (int iy = y0; iy <= y1; ++iy)
-    for (int ix = x0; ix <= x1; ++ix) out.at(ix - x0, iy - y0) = g.at(ix, iy);
-  return out;
-}
 
 void write_map_with_trajectory(const OccupancyGrid& g, const std::vector<Pose2>& poses, const std::string& path) {
   // Upscale small maps so the trajectory line is visible.
@@ -70,7 +49,7 @@ MapRun run_mapping(const Log& log, const mapping::MappingOptions& opt, mapping::
     run.scans_used += grid.integrate(log.scans[k], run.trajectory.poses[k], eval::tracked_people_at(log, k)) > 0 ? 1 : 0;
   run.moving_cells = grid.moving_cells();
   run.occupied_raw = grid.raw_map().count(Cell::Occupied);
-  run.static_map = crop_to_known(grid.static_map());
+  run.static_map = mapping::crop_to_known(grid.static_map());
   if (out_dir.empty()) return run;
   fs::create_directories(out_dir);
   const fs::path d(out_dir);

@@ -27,9 +27,6 @@ struct MapRun {
 MapRun run_mapping(const Log& log, const mapping::MappingOptions& opt, mapping::Matcher matcher,
                    const std::string& out_dir);
 
-// The smallest sub-grid holding every known cell, plus `pad` cells.
-OccupancyGrid crop_to_known(const OccupancyGrid& g, int pad = 5);
-
 // A picture of the map with the trajectory drawn over it (paper Fig. 26).
 void write_map_with_trajectory(const OccupancyGrid& g, const std::vector<Pose2>& poses, const std::string& path);
 

@@ -1,8 +1,7 @@
 #pragma once
-// Exact 2-D ray casting: Amanatides-Woo traversal of the occupancy grid (the
-// walls are the occupied cell squares), skipping open space by jumps of the
-// precomputed Chebyshev distance to the nearest wall (cv::distanceTransform), plus analytic circles (legs, bins) and
-// oriented boxes. A scan first walks the grid for every beam, then each
+// The simulator's 2-D ray casting: the grid walls by toolkit/mapping's exact
+// traversal (mapping/grid_ray_caster.hpp), plus analytic circles (legs, bins)
+// and oriented boxes. A scan first walks the grid for every beam, then each
 // circle/box updates only the beams inside its angular extent, so people and
 // obstacles cost almost nothing per beam.
 #include <cstdint>
@@ -10,6 +9,7 @@
 
 #include "core/occupancy_grid.hpp"
 #include "core/pose2.hpp"
+#include "mapping/grid_ray_caster.hpp"
 
 namespace tagalong::sim {
 
@@ -23,26 +23,8 @@ struct OrientedBox {
   std::int16_t owner;
 };
 
-struct GridHit {
-  double t_m;       // distance along the ray; max range when nothing was hit
-  bool hit;
-  bool x_face;      // the ray entered the cell through a face of constant x
-};
-
-class GridRayCaster {
- public:
-  // Occupied and Unknown cells stop rays; outside the grid nothing does.
-  explicit GridRayCaster(const OccupancyGrid& grid);
-  // (dx, dy) must be a unit vector for t to be a distance.
-  GridHit cast(double ox, double oy, double dx, double dy, double max_range_m) const;
-  const OccupancyGrid& grid() const { return grid_; }
-
- private:
-  OccupancyGrid grid_;
-  int pw_ = 0, ph_ = 0;             // padded size (one border cell each side)
-  std::vector<std::uint8_t> occ_;   // 0 free, 1 wall, 2 outside
-  std::vector<std::uint8_t> jump_;  // Chebyshev distance to the nearest non-free cell, in cells
-};
+using mapping::GridHit;
+using mapping::GridRayCaster;
 
 // Beams i = 0..n-1 at angle angle_min + i * inc from the sensor heading.
 struct ScanRays {
