@@ -53,6 +53,27 @@ boost:
   smoothing: 0.5       # bin weights blended with their neighbours' (joint: along each axis in turn); single
                        # learners: 0.3 alone 0.134 at 500, with shrinkage 0.132 (9 unsigned bins); joint: see above
   range_quantile: 0    # bin range from min / max (0.01 quantiles: 0.150 vs 0.147 at 500, no gain)
+# Jittered copies of the training crops (ours; the paper trains on the Daimler
+# crops as they are). The tracker scores the box of a representative point: on
+# the simulator suite that box is off the person by |dx| 0.11 (median) / 0.24
+# (p90) window widths and scaled 0.95-1.10 (hog-check boxes vs truth boxes),
+# while every Daimler positive is centred. Measured (sets 1-3, 200 weak, suite
+# of 14 logs; T1 EER / hog-check AUC truth box / target's points / Table 1 H, L+H+C):
+#   off (default):                          0.097 / 0.739 / 0.572 / 0.396, 0.821
+#   1 copy of each pedestrian, replicate:   0.120 / 0.658 / 0.550 (the copies' flat margin is learnt as "person")
+#   1 copy of each crop, replicate:         0.100 / 0.697 / 0.581
+#   1 copy of each crop, reflect:           0.105 / 0.705 / 0.620 / 0.349, 0.815
+# So jitter raises H at the target's own points but lowers it at the centred
+# person, and Table 1 takes the best of the target's points: off by default.
+jitter:
+  positive_copies: 0   # jittered copies added per pedestrian (0: off)
+  negative_copies: 0   # per non-pedestrian, same geometry: margins and resampling alike in both classes
+  shift_x: 0.15        # horizontal shift uniform in +-0.15 window widths
+  shift_y: 0.0         # vertical shift uniform in +- this many window heights
+  scale: 0.05          # scale log-uniform in [1/1.05, 1.05] about the centre
+  mirror: true         # each copy mirrored left-right with probability 1/2
+  border: replicate    # margin the shift uncovers: replicate | reflect
+  seed: 1              # copy k of crop i: derive_seed(seed, i, k)
 
 # --- laser: representative points and leg templates (section 3.2) ---
 laser:

@@ -49,7 +49,12 @@ TrainReport run_training(const TrainRequest& req) {
   for (const auto& s : req.test_sets) (void)split_sets(s, "--test-sets");
 
   auto t0 = Clock::now();
-  const LabelledCrops train = load_daimler(req.daimler_dir, req.sets, dopt);
+  LabelledCrops train = load_daimler(req.daimler_dir, req.sets, dopt);
+  if (req.jitter.enabled()) {
+    const std::size_t before = train.labels.size();
+    train = add_jittered_copies(train, req.jitter, req.threads);
+    note(req.progress, "jitter: " + std::to_string(train.labels.size() - before) + " jittered copies added");
+  }
   r.load_seconds = since(t0);
   r.train_samples = train.labels.size();
   r.train_positives = train.positives();
@@ -162,8 +167,8 @@ ScoredSet score_sets(const BoostedModel& model, const std::string& daimler_dir, 
 std::string format_compare_table(const TrainReport& r) {
   std::ostringstream o;
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %5s %9s %6s %9s %8s %8s %8s %7s\n", "method", "weak", "train_s", "set",
-                "accuracy", "eer", "dr@1%", "dr@5%", "n");
+  std::snprintf(line, sizeof line, "%-14s %5s %9s %6s %9s %8s %8s %8s %8s %7s\n", "method", "weak", "train_s", "set",
+                "accuracy", "eer", "auc", "dr@1%", "dr@5%", "n");
   o << line;
   for (const MethodResult& m : r.methods) {
     if (m.test.empty()) {
@@ -171,8 +176,8 @@ std::string format_compare_table(const TrainReport& r) {
       o << line;
     }
     for (const auto& [set, x] : m.test) {
-      std::snprintf(line, sizeof line, "%-14s %5d %9.2f %6s %9.4f %8.4f %8.4f %8.4f %7zu\n", m.name.c_str(), m.weak,
-                    m.train_seconds, set.c_str(), x.accuracy, x.eer, x.dr_at_fpr_001, x.dr_at_fpr_005, x.n);
+      std::snprintf(line, sizeof line, "%-14s %5d %9.2f %6s %9.4f %8.4f %8.4f %8.4f %8.4f %7zu\n", m.name.c_str(), m.weak,
+                    m.train_seconds, set.c_str(), x.accuracy, x.eer, x.auc, x.dr_at_fpr_001, x.dr_at_fpr_005, x.n);
       o << line;
     }
   }

@@ -11,6 +11,7 @@
 #include "train/daimler.hpp"
 #include "train/evaluation.hpp"
 #include "train/features.hpp"
+#include "train/jitter.hpp"
 #include "train/real_adaboost.hpp"
 
 namespace tagalong {
@@ -23,6 +24,7 @@ struct TrainRequest {
   BoostOptions boost;
   bool mirror_positives = false;
   std::size_t max_per_class = 0;  // per set and class; 0 = all
+  JitterOptions jitter;           // jittered copies of the training crops (never of test sets)
   int threads = 1;
   bool compare = false;     // also train cv::ml::Boost REAL and a linear SVM
   int cv_boost_weak = -1;   // weak learners for cv::ml::Boost; < 0: same as boost.weak

@@ -12,7 +12,7 @@
 namespace tagalong {
 
 nlohmann::json BinaryMetrics::to_json() const {
-  return {{"accuracy", accuracy}, {"eer", eer}, {"dr_at_fpr_0.01", dr_at_fpr_001}, {"dr_at_fpr_0.05", dr_at_fpr_005}, {"n", n}};
+  return {{"accuracy", accuracy}, {"eer", eer}, {"auc", auc}, {"dr_at_fpr_0.01", dr_at_fpr_001}, {"dr_at_fpr_0.05", dr_at_fpr_005}, {"n", n}};
 }
 
 std::vector<RocPoint> roc_curve(const std::vector<double>& scores, const std::vector<std::int8_t>& labels) {
@@ -54,6 +54,9 @@ BinaryMetrics binary_metrics(const std::vector<double>& scores, const std::vecto
       break;
     }
   }
+  // Trapezoids: a run of tied scores is a diagonal step, i.e. half credit.
+  for (std::size_t k = 1; k < roc.size(); ++k)
+    m.auc += (roc[k].fpr - roc[k - 1].fpr) * 0.5 * (roc[k].tpr + roc[k - 1].tpr);
   for (const RocPoint& p : roc) {
     if (p.fpr <= 0.01) m.dr_at_fpr_001 = std::max(m.dr_at_fpr_001, p.tpr);
     if (p.fpr <= 0.05) m.dr_at_fpr_005 = std::max(m.dr_at_fpr_005, p.tpr);

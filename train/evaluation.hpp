@@ -15,8 +15,9 @@ struct RocPoint {
 
 struct BinaryMetrics {
   double accuracy = 0, eer = 0, dr_at_fpr_001 = 0, dr_at_fpr_005 = 0;
+  double auc = 0;  // area under the ROC polyline = P(score of a positive > a negative's), ties half
   std::size_t n = 0, positives = 0;
-  nlohmann::json to_json() const;  // keys accuracy, eer, dr_at_fpr_0.01, dr_at_fpr_0.05, n
+  nlohmann::json to_json() const;  // keys accuracy, eer, auc, dr_at_fpr_0.01, dr_at_fpr_0.05, n
 };
 
 // One point per distinct score (descending thresholds), starting at (0, 0)

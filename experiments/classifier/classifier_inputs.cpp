@@ -42,6 +42,7 @@ ClassifierConfig load_classifier_config(const std::string& file) {
   const ConfigReader r = ConfigReader::load(file);
   c.hog = HogParams::from_yaml(r.child("hog"));
   c.boost = BoostOptions::from_yaml(r.child("boost"));
+  c.jitter = JitterOptions::from_yaml(r.child("jitter"));
   return c;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "train/jitter.hpp"
 #include "train/real_adaboost.hpp"
 #include "vision/hog.hpp"
 
@@ -19,8 +20,9 @@ std::string resolve_daimler_dir(const std::string& given, const std::string& syn
 struct ClassifierConfig {
   HogParams hog;
   BoostOptions boost;
+  JitterOptions jitter;
 };
-// Sections `hog` and `boost` of `file` (defaults when file is "").
+// Sections `hog`, `boost` and `jitter` of `file` (defaults when file is "").
 ClassifierConfig load_classifier_config(const std::string& file);
 
 }  // namespace tagalong

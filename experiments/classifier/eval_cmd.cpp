@@ -39,7 +39,7 @@ int run_eval(const EvalCmdOptions& o) {
     return 0;
   }
   std::printf("data: %s%s, sets %s\n", dir.c_str(), synthetic ? " (embedded synthetic set)" : "", o.sets.c_str());
-  std::printf("accuracy %.4f  eer %.4f  dr@fpr0.01 %.4f  dr@fpr0.05 %.4f  n %zu\n", x.accuracy, x.eer,
+  std::printf("accuracy %.4f  eer %.4f  auc %.4f  dr@fpr0.01 %.4f  dr@fpr0.05 %.4f  n %zu\n", x.accuracy, x.eer, x.auc,
               x.dr_at_fpr_001, x.dr_at_fpr_005, x.n);
   std::printf("roc: %s.csv, %s.png\n", prefix.c_str(), prefix.c_str());
   return 0;
@@ -54,7 +54,7 @@ CommandRegistrar reg{"eval", "Evaluate a classifier model on Daimler test sets",
                        sub.add_option("--roc", o->roc, "Prefix of the ROC CSV and PNG (default: beside the model)");
                        sub.add_option("--threads", o->threads, "Worker threads (default: all cores)");
                        sub.add_option("--seed", o->seed, "Seed of the embedded synthetic set")->capture_default_str();
-                       sub.add_flag("--json", o->json, "Print one JSON object: accuracy, eer, dr_at_fpr_0.01, dr_at_fpr_0.05, n");
+                       sub.add_flag("--json", o->json, "Print one JSON object: accuracy, eer, auc, dr_at_fpr_0.01, dr_at_fpr_0.05, n");
                        return [o] { return run_eval(*o); };
                      }};
 

@@ -35,6 +35,7 @@ int run_train(const TrainCmdOptions& o) {
   TrainRequest req;
   req.hog = cfg.hog;
   req.boost = cfg.boost;
+  req.jitter = cfg.jitter;
   if (o.weak >= 0) {
     if (o.weak < 1) throw InputError("", "--weak", "must be at least 1");
     req.boost.weak = o.weak;
@@ -103,7 +104,7 @@ CommandRegistrar reg{
       sub.add_option("--threads", o->threads, "Worker threads (default: all cores)");
       sub.add_option("--seed", o->seed, "Seed of the embedded synthetic set (training itself has no randomness)")
           ->capture_default_str();
-      sub.add_option("--config", o->config, "YAML config with sections hog and boost (default: paper values)");
+      sub.add_option("--config", o->config, "YAML config with sections hog, boost and jitter (default: paper values)");
       sub.add_flag("--compare", o->compare, "Also train cv::ml::Boost REAL and a linear SVM on the same features");
       sub.add_option("--cv-boost-weak", o->cv_boost_weak, "Stumps for cv::ml::Boost (default: --weak)");
       sub.add_option("--test-sets", o->test_sets, "Evaluate on these sets after training (default with --compare: T1)");

@@ -22,8 +22,10 @@ TEST_CASE("metrics of a hand-made score list") {
   CHECK(m.eer == doctest::Approx(0.25));
   CHECK(m.dr_at_fpr_001 == doctest::Approx(0.5));
   CHECK(m.dr_at_fpr_005 == doctest::Approx(0.5));
+  // AUC: of the 24 (positive, negative) pairs, 0.9 and 0.8 beat all 6, 0.3 beats 5, -0.2 beats 4.
+  CHECK(m.auc == doctest::Approx(21.0 / 24));
   const auto j = m.to_json();
-  for (const char* k : {"accuracy", "eer", "dr_at_fpr_0.01", "dr_at_fpr_0.05", "n"}) CHECK(j.contains(k));
+  for (const char* k : {"accuracy", "eer", "auc", "dr_at_fpr_0.01", "dr_at_fpr_0.05", "n"}) CHECK(j.contains(k));
   const auto roc = roc_curve(s, y);
   CHECK(roc.front().fpr == 0);
   CHECK(roc.back().fpr == 1);
@@ -36,6 +38,11 @@ TEST_CASE("perfect and inverted scores, ties, and refusals") {
   CHECK(binary_metrics({-2, -1, 1, 2}, y).eer == doctest::Approx(1));
   // All tied: the ROC jumps from (0,0) to (1,1); EER 0.5.
   CHECK(binary_metrics({0, 0, 0, 0}, y).eer == doctest::Approx(0.5));
+  CHECK(binary_metrics({2, 1, -1, -2}, y).auc == doctest::Approx(1));
+  CHECK(binary_metrics({-2, -1, 1, 2}, y).auc == doctest::Approx(0));
+  // Ties count half: all tied 0.5; one positive tied with one negative, the rest ordered: 3.5 / 4.
+  CHECK(binary_metrics({0, 0, 0, 0}, y).auc == doctest::Approx(0.5));
+  CHECK(binary_metrics({2, 0, 0, -2}, y).auc == doctest::Approx(3.5 / 4));
   CHECK_THROWS_AS(binary_metrics({1, 2}, {1, 1}), InputError);
   CHECK_THROWS_AS(binary_metrics({}, {}), InputError);
   CHECK_THROWS_AS(binary_metrics({NAN, 1}, {1, -1}), InputError);
