@@ -63,8 +63,13 @@ boost:
 #   1 copy of each pedestrian, replicate:   0.120 / 0.658 / 0.550 (the copies' flat margin is learnt as "person")
 #   1 copy of each crop, replicate:         0.100 / 0.697 / 0.581
 #   1 copy of each crop, reflect:           0.105 / 0.705 / 0.620 / 0.349, 0.815
+#   2 copies of each crop, reflect:         0.102 / 0.712 / 0.655
+#   (no jitter) train --mirror:             0.0996 / 0.752 / 0.573 / 0.400, 0.820
+#   (no jitter) --bootstrap-frames:         0.0912 / 0.737 / 0.453
 # So jitter raises H at the target's own points but lowers it at the centred
-# person, and Table 1 takes the best of the target's points: off by default.
+# person, and Table 1 takes the best point of a frame: the target's best box
+# beats the frame's best background box in 45 % of frames with or without
+# jitter (46 % reflect, 52 % --mirror). Off by default.
 jitter:
   positive_copies: 0   # jittered copies added per pedestrian (0: off)
   negative_copies: 0   # per non-pedestrian, same geometry: margins and resampling alike in both classes
