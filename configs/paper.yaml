@@ -174,6 +174,15 @@ mapping:
     max_corr_dist_m: 0.5
     transformation_epsilon: 1.0e-8
     fitness_epsilon: 1.0e-6
+  fusion:                     # our ICP's match fused with trusted odometry by covariances fitted to the log
+    enabled: false            # off: on it improved ATE on Radish (f079 2.09->0.93 m, edmonton 0.77->0.32, fhw 2.38->1.88)
+                              # but left RPE/gross as they were, cost ~0.1 ms/pair and lost walls on simulated logs (7 -> 6 of 12 >= 98 %):
+                              # the innovations cannot tell the odometry's heading drift from the match's own slide
+    min_pairs: 30             # innovations before the first fit (until then the match alone)
+    refit_every: 50
+    window: 200               # most recent innovations per fit
+    student_dof: 3.0          # heavy-tailed innovations: wrong locks and slips do not drag the fit
+    gate_chi2: 16.27          # 3-DoF chi-square 99.9 %: beyond it, the match alone
   grid:
     resolution_m: 0.05        # the issue's default
     log_odds_hit: 0.85
@@ -208,3 +217,6 @@ planning:
   newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-12 are needed)
   newton_linear_rel: 1.0e-3   # multigrid: a Newton step that is redone (it blew the residual up) is solved to this relative residual
   newton_linear_iterations: 1 # multigrid: BiCGStab iterations per Newton step otherwise (inexact Newton; our choice, tuned for speed)
+  multigrid_method: linear    # multigrid: 'linear' = Newton until linear_switch_residual, then one solve of the equation's exact linear form in phi = exp(U0 - U) (10-30 % less CPU than 'newton' on MovingAI 512x512, measured); 'newton' = inexact Newton to the end
+  linear_switch_residual: 1.0e-2  # multigrid linear: Newton's residual at which the linear form takes over (our choice: 1e-1 made maze512-1-0 need 28 BiCGStab its, 1e-3 only added Newton steps)
+  linear_max_iterations: 100  # multigrid linear: BiCGStab iterations before the linear form gives up and Newton finishes (it needs 2-7 on the maps measured)
