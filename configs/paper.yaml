@@ -60,10 +60,11 @@ boost:
 # while every Daimler positive is centred. Measured (sets 1-3, 200 weak, suite
 # of 14 logs; T1 EER / hog-check AUC truth box / target's points / Table 1 H, L+H+C):
 #   off (default):                          0.097 / 0.739 / 0.572 / 0.396, 0.821
-#   1 copy of each pedestrian, replicate:   0.120 / 0.658 / 0.550 (the copies' flat margin is learnt as "person")
-#   1 copy of each crop, replicate:         0.100 / 0.697 / 0.581
+#   1 copy of each pedestrian, replicate:   0.120 / 0.658 / 0.550 (the copies' flat margin is learnt as "person")*
+#   1 copy of each crop, replicate:         0.100 / 0.697 / 0.581*
 #   1 copy of each crop, reflect:           0.105 / 0.705 / 0.620 / 0.349, 0.815
-#   2 copies of each crop, reflect:         0.102 / 0.712 / 0.655
+#   2 copies of each crop, reflect:         0.102 / 0.712 / 0.655*
+#   (shift_x 0.2 throughout; * = before a fix of mirrored copies, which had flipped some originals too)
 #   (no jitter) train --mirror:             0.0996 / 0.752 / 0.573 / 0.400, 0.820
 #   (no jitter) --bootstrap-frames:         0.0912 / 0.737 / 0.453
 # So jitter raises H at the target's own points but lowers it at the centred
