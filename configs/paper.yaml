@@ -53,6 +53,33 @@ boost:
   smoothing: 0.5       # bin weights blended with their neighbours' (joint: along each axis in turn); single
                        # learners: 0.3 alone 0.134 at 500, with shrinkage 0.132 (9 unsigned bins); joint: see above
   range_quantile: 0    # bin range from min / max (0.01 quantiles: 0.150 vs 0.147 at 500, no gain)
+# Jittered copies of the training crops (ours; the paper trains on the Daimler
+# crops as they are). The tracker scores the box of a representative point: on
+# the simulator suite that box is off the person by |dx| 0.11 (median) / 0.24
+# (p90) window widths and scaled 0.95-1.10 (hog-check boxes vs truth boxes),
+# while every Daimler positive is centred. Measured (sets 1-3, 200 weak, suite
+# of 14 logs; T1 EER / hog-check AUC truth box / target's points / Table 1 H, L+H+C):
+#   off (default):                          0.097 / 0.739 / 0.572 / 0.396, 0.821
+#   1 copy of each pedestrian, replicate:   0.120 / 0.658 / 0.550 (the copies' flat margin is learnt as "person")*
+#   1 copy of each crop, replicate:         0.100 / 0.697 / 0.581*
+#   1 copy of each crop, reflect:           0.105 / 0.705 / 0.620 / 0.349, 0.815
+#   2 copies of each crop, reflect:         0.102 / 0.712 / 0.655*
+#   (shift_x 0.2 throughout; * = before a fix of mirrored copies, which had flipped some originals too)
+#   (no jitter) train --mirror:             0.0996 / 0.752 / 0.573 / 0.400, 0.820
+#   (no jitter) --bootstrap-frames:         0.0912 / 0.737 / 0.453
+# So jitter raises H at the target's own points but lowers it at the centred
+# person, and Table 1 takes the best point of a frame: the target's best box
+# beats the frame's best background box in 45 % of frames with or without
+# jitter (46 % reflect, 52 % --mirror). Off by default.
+jitter:
+  positive_copies: 0   # jittered copies added per pedestrian (0: off)
+  negative_copies: 0   # per non-pedestrian, same geometry: margins and resampling alike in both classes
+  shift_x: 0.15        # horizontal shift uniform in +-0.15 window widths
+  shift_y: 0.0         # vertical shift uniform in +- this many window heights
+  scale: 0.05          # scale log-uniform in [1/1.05, 1.05] about the centre
+  mirror: true         # each copy mirrored left-right with probability 1/2
+  border: replicate    # margin the shift uncovers: replicate | reflect
+  seed: 1              # copy k of crop i: derive_seed(seed, i, k)
 
 # --- laser: representative points and leg templates (section 3.2) ---
 laser:
@@ -196,3 +223,32 @@ planning:
   multigrid_method: linear    # multigrid: 'linear' = Newton until linear_switch_residual, then one solve of the equation's exact linear form in phi = exp(U0 - U) (10-30 % less CPU than 'newton' on MovingAI 512x512, measured); 'newton' = inexact Newton to the end
   linear_switch_residual: 1.0e-2  # multigrid linear: Newton's residual at which the linear form takes over (our choice: 1e-1 made maze512-1-0 need 28 BiCGStab its, 1e-3 only added Newton steps)
   linear_max_iterations: 100  # multigrid linear: BiCGStab iterations before the linear form gives up and Newton finishes (it needs 2-7 on the maps measured)
+
+# --- control: follow and return controllers (sections 2, 5) ---
+control:
+  # The paper gives the Pioneer 3's top speed (400 mm/s) and no control law;
+  # the laws are toolkit/control's: v = speed_gain (d - follow_distance_m)
+  # cos(bearing), w = turn_gain bearing while following; pure pursuit home.
+  max_speed_mps: 0.4        # the paper's Pioneer 3
+  max_turn_radps: 1.0       # our choice
+  max_accel_mps2: 0.5       # our choice
+  follow_distance_m: 1.5    # our choice: the paper follows "at a distance"
+  speed_gain: 0.8           # our choice; a person walking at v is followed at follow_distance_m + v / speed_gain
+  turn_gain: 1.5            # our choice
+  return_lookahead_m: 0.5   # our choice: two robot radii
+  goal_tolerance_m: 0.1     # our choice: home within 10 cm of the path's end
+
+# --- mission: the robot's runtime loop (toolkit/robot; `tagalong mission`) ---
+mission:
+  # The paper re-solves the potential when "an obstacle appears" (section 5)
+  # and says no more; how a new obstacle is told from a passer-by is ours.
+  new_obstacle_max_range_m: 4.0     # our choice: returns nearer than this count
+  new_obstacle_wall_margin_m: 0.15  # our choice: 3 cells from walls, above the way back's dead-reckoning drift
+  new_obstacle_persist_scans: 8     # our choice: a cell hit in 8 of the last 10 scans (1 s at 10 Hz) stays: a walker moves on
+  new_obstacle_window_scans: 10
+  new_obstacle_path_margin_m: 0.1   # our choice: re-solve when a new obstacle comes within robot radius + this of the path ahead
+  localize_on_return: true          # our choice: each return scan aligned (PLICP) to a virtual scan of the map; false = dead reckoning
+  localize_max_correction_m: 0.3    # our choice: a per-scan correction beyond this is a wrong lock
+  localize_max_correction_deg: 10.0
+  localize_max_range_m: 4.0         # our choice: only near returns are matched (far ones, seen the other way round, pull a corridor's length onto map artefacts)
+  footprint_radius_m: 0.25          # our choice: the Pioneer 3's half-width; the robot's footprint on the way out is free
