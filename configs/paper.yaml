@@ -245,8 +245,12 @@ mission:
   new_obstacle_persist_scans: 8     # our choice: a cell hit in 8 of the last 10 scans (1 s at 10 Hz) stays: a walker moves on
   new_obstacle_window_scans: 10
   new_obstacle_path_margin_m: 0.1   # our choice: re-solve when a new obstacle comes within robot radius + this of the path ahead
-  localize_on_return: true          # our choice: each return scan aligned (PLICP) to a virtual scan of the map; false = dead reckoning
-  localize_max_correction_m: 0.3    # our choice: a per-scan correction beyond this is a wrong lock
+  localize_on_return: true          # our choice: each return scan aligned (PLICP) to a virtual scan of the map and Kalman-fused with the odometry; false = dead reckoning
+  localize_max_correction_m: 0.3    # our choice: a per-scan match beyond this is a wrong lock, refused outright
   localize_max_correction_deg: 10.0
   localize_max_range_m: 4.0         # our choice: only near returns are matched (far ones, seen the other way round, pull a corridor's length onto map artefacts)
+  localize_odometry_sigma_rel: 0.02 # our choice: odometry error 2 % of the distance / turn (the simulator's slip is 1-4 %)
+  localize_heading_drift_degps: 0.17  # our choice: 0.003 rad/s, above the simulator's 0.002
+  localize_match_covariance_scale: 1.0  # PLICP's covariance as it comes (right shape, uncalibrated scale)
+  localize_gate_chi2: 11.34         # a match farther than this (Mahalanobis^2, 3 dof, 99 %) from the prediction is refused
   footprint_radius_m: 0.25          # our choice: the Pioneer 3's half-width; the robot's footprint on the way out is free

@@ -94,9 +94,13 @@ TEST_CASE("mission options: configs/paper.yaml's mission section equals the defa
   CHECK(a.footprint_radius_m == d.footprint_radius_m);
   CHECK(a.new_obstacle_path_margin_m == d.new_obstacle_path_margin_m);
   CHECK(a.localize_on_return == d.localize_on_return);
-  CHECK(a.localize_max_correction_m == d.localize_max_correction_m);
-  CHECK(a.localize_max_correction_deg == d.localize_max_correction_deg);
-  CHECK(a.localize_max_range_m == d.localize_max_range_m);
+  CHECK(a.localize.max_correction_m == d.localize.max_correction_m);
+  CHECK(a.localize.max_correction_rad == doctest::Approx(d.localize.max_correction_rad));
+  CHECK(a.localize.max_range_m == d.localize.max_range_m);
+  CHECK(a.localize.odometry_sigma_rel == d.localize.odometry_sigma_rel);
+  CHECK(a.localize.heading_drift_radps == doctest::Approx(d.localize.heading_drift_radps).epsilon(0.01));
+  CHECK(a.localize.match_covariance_scale == d.localize.match_covariance_scale);
+  CHECK(a.localize.gate_chi2 == d.localize.gate_chi2);
   CHECK_THROWS_WITH(robot::MissionOptions::from_yaml(
                         ConfigReader(YAML::Load("{mission: {new_obstacle_persist_scans: 12}}"), "m.yaml")),
                     doctest::Contains("new_obstacle_persist_scans"));
@@ -182,5 +186,63 @@ TEST_CASE("mission in closed loop (return_obstacle): follows, maps, plans home, 
     CHECK(a1.end_world.x_m == a2.end_world.x_m);
     CHECK(a1.end_world.y_m == a2.end_world.y_m);
     CHECK(a1.frames.back().estimate_base_m == a2.frames.back().estimate_base_m);
+  }
+}
+
+namespace {
+
+OccupancyGrid walled(int w, int h) {
+  OccupancyGrid g(w, h, 0.05, Cell::Free);
+  for (int i = 0; i < w; ++i) g.at(i, 0) = g.at(i, h - 1) = Cell::Occupied;
+  for (int i = 0; i < h; ++i) g.at(0, i) = g.at(w - 1, i) = Cell::Occupied;
+  return g;
+}
+
+LaserScan scan_like() {
+  LaserScan s;
+  s.angle_min_rad = float(-M_PI / 2);
+  s.angle_increment_rad = float(M_PI / 360);
+  s.range_max_m = 8.0f;
+  s.ranges_m.assign(361, 8.0f);
+  s.valid.assign(361, 0);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("map localizer: pulls a wrong pose onto the map in a room; in a featureless corridor keeps the length") {
+  mapping::MappingOptions mo;
+  SUBCASE("a 4 m x 3 m room: an error of (0.1, -0.06) m and 2 deg is corrected") {
+    const OccupancyGrid g = walled(80, 60);
+    robot::MapLocalizer loc(g, mo, {});
+    const Pose2 truth(1.5, 1.4, 0.3);
+    const LaserScan real = loc.virtual_scan(scan_like(), truth);
+    REQUIRE(real.valid_count() > 300);
+    loc.reset(Pose2(1.6, 1.34, 0.3 + 2.0 * M_PI / 180), 0.1, 3.0 * M_PI / 180);
+    for (int k = 0; k < 15; ++k) loc.step(Pose2(), 0.1, real);
+    CHECK(std::hypot(loc.pose().x_m - truth.x_m, loc.pose().y_m - truth.y_m) < 0.02);
+    CHECK(std::abs(wrap_angle(loc.pose().theta_rad - truth.theta_rad)) < 0.3 * M_PI / 180);
+  }
+  SUBCASE("a 30 m corridor 2 m wide: the lateral and heading errors go, the length error stays") {
+    const OccupancyGrid g = walled(600, 40);
+    robot::MapLocalizer loc(g, mo, {});
+    const Pose2 truth(15.0, 1.0, 0.0);
+    const LaserScan real = loc.virtual_scan(scan_like(), truth);
+    loc.reset(Pose2(15.2, 1.06, 1.5 * M_PI / 180), 0.1, 3.0 * M_PI / 180);
+    for (int k = 0; k < 15; ++k) loc.step(Pose2(), 0.1, real);
+    CHECK(std::abs(loc.pose().y_m - truth.y_m) < 0.01);
+    CHECK(std::abs(wrap_angle(loc.pose().theta_rad - truth.theta_rad)) < 0.3 * M_PI / 180);
+    CHECK(std::abs(loc.pose().x_m - 15.2) < 0.02);  // the corridor cannot tell: odometry keeps it
+  }
+  SUBCASE("a prior that rules the error out refuses the match (the gate)") {
+    const OccupancyGrid g = walled(80, 60);
+    robot::MapLocalizer loc(g, mo, {});
+    const LaserScan real = loc.virtual_scan(scan_like(), Pose2(1.5, 1.4, 0.3));
+    loc.reset(Pose2(1.6, 1.34, 0.3), 0.005, 0.002);  // 5 mm: 0.12 m off is 20 sigma
+    const auto r = loc.step(Pose2(), 0.1, real);
+    CHECK(r.match.ok);
+    CHECK_FALSE(r.corrected);
+    CHECK(r.mahalanobis2 > 11.34);
+    CHECK(loc.pose().x_m == doctest::Approx(1.6));
   }
 }

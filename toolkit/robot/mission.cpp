@@ -85,13 +85,14 @@ control::Twist Mission::step(const SensorFrame& f, double dt) {
       fail("no odometry on the way back: the robot cannot tell where it is on its map");
       return {};
     }
-    const Pose2 predicted = pose_ * odom_prev_.between(*f.odometry);
+    const Pose2 inc = odom_prev_.between(*f.odometry);
     odom_prev_ = *f.odometry;
-    pose_ = predicted;
     if (localizer_) {
-      const Localized l = localizer_->localize(f.scan, predicted);
+      const Localized l = localizer_->step(inc, dt, f.scan);
       pose_ = l.pose;
       stats_.frames_localized += l.corrected ? 1 : 0;
+    } else {
+      pose_ = pose_ * inc;
     }
     const std::vector<Eigen::Vector2i> cells = detector_->update(f.scan, pose_);
     stats_.new_obstacle_cells += cells.size();
@@ -150,8 +151,7 @@ bool Mission::begin_return() {
   }
   detector_.emplace(map_->grid, o_.new_obstacles);
   if (o_.localize_on_return)
-    localizer_.emplace(map_->grid, o_.mapping, o_.localize_max_correction_m, o_.localize_max_correction_deg * M_PI / 180.0,
-                       o_.localize_max_range_m);
+    localizer_.emplace(map_->grid, o_.mapping, o_.localize), localizer_->reset(pose_);
   follower_.set_path(stats_.first_plan.path_m);
   cmd_ = {};
   phase_ = MissionPhase::Return;

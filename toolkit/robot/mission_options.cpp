@@ -1,6 +1,7 @@
 #include "robot/mission_options.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace tagalong::robot {
 
@@ -11,9 +12,11 @@ MissionOptions MissionOptions::from_yaml(const ConfigReader& root) {
   o.planning = planning::PlanningOptions::from_yaml(root.child("planning"));
   o.control = control::ControlOptions::from_yaml(root.child("control"));
   const ConfigReader m = root.child("mission");
-  m.allow_only({"new_obstacle_max_range_m", "new_obstacle_wall_margin_m", "new_obstacle_persist_scans", "new_obstacle_window_scans", "new_obstacle_path_margin_m",
+  m.allow_only({"new_obstacle_max_range_m", "new_obstacle_wall_margin_m", "new_obstacle_persist_scans",
+                "new_obstacle_window_scans", "new_obstacle_path_margin_m",
                 "footprint_radius_m", "localize_on_return", "localize_max_correction_m",
-                "localize_max_correction_deg", "localize_max_range_m"});
+                "localize_max_correction_deg", "localize_max_range_m", "localize_odometry_sigma_rel",
+                "localize_heading_drift_degps", "localize_match_covariance_scale", "localize_gate_chi2"});
   m.get("new_obstacle_max_range_m", o.new_obstacles.max_range_m);
   m.get("new_obstacle_wall_margin_m", o.new_obstacles.wall_margin_m);
   m.get("new_obstacle_persist_scans", o.new_obstacles.persist_scans);
@@ -21,15 +24,25 @@ MissionOptions MissionOptions::from_yaml(const ConfigReader& root) {
   m.get("new_obstacle_path_margin_m", o.new_obstacle_path_margin_m);
   m.get("footprint_radius_m", o.footprint_radius_m);
   m.get("localize_on_return", o.localize_on_return);
-  m.get("localize_max_correction_m", o.localize_max_correction_m);
-  m.get("localize_max_correction_deg", o.localize_max_correction_deg);
-  m.get("localize_max_range_m", o.localize_max_range_m);
-  if (!(o.localize_max_range_m > 0) || !std::isfinite(o.localize_max_range_m))
-    m.fail("localize_max_range_m", "must be a positive number");
-  if (!(o.localize_max_correction_m > 0) || !std::isfinite(o.localize_max_correction_m))
-    m.fail("localize_max_correction_m", "must be a positive number");
-  if (!(o.localize_max_correction_deg > 0) || !std::isfinite(o.localize_max_correction_deg))
-    m.fail("localize_max_correction_deg", "must be a positive number");
+  LocalizerOptions& l = o.localize;
+  double max_deg = l.max_correction_rad * 180.0 / M_PI, drift_degps = l.heading_drift_radps * 180.0 / M_PI;
+  m.get("localize_max_correction_m", l.max_correction_m);
+  m.get("localize_max_correction_deg", max_deg);
+  m.get("localize_max_range_m", l.max_range_m);
+  m.get("localize_odometry_sigma_rel", l.odometry_sigma_rel);
+  m.get("localize_heading_drift_degps", drift_degps);
+  m.get("localize_match_covariance_scale", l.match_covariance_scale);
+  m.get("localize_gate_chi2", l.gate_chi2);
+  l.max_correction_rad = max_deg * M_PI / 180.0;
+  l.heading_drift_radps = drift_degps * M_PI / 180.0;
+  for (const auto& [key, v] : {std::pair<const char*, double>{"localize_max_correction_m", l.max_correction_m},
+                               {"localize_max_correction_deg", max_deg},
+                               {"localize_max_range_m", l.max_range_m},
+                               {"localize_odometry_sigma_rel", l.odometry_sigma_rel},
+                               {"localize_heading_drift_degps", drift_degps},
+                               {"localize_match_covariance_scale", l.match_covariance_scale},
+                               {"localize_gate_chi2", l.gate_chi2}})
+    if (!(v > 0) || !std::isfinite(v)) m.fail(key, "must be a positive number");
   if (!(o.new_obstacles.max_range_m > 0) || !std::isfinite(o.new_obstacles.max_range_m))
     m.fail("new_obstacle_max_range_m", "must be a positive number");
   if (!(o.new_obstacles.wall_margin_m >= 0) || !std::isfinite(o.new_obstacles.wall_margin_m))

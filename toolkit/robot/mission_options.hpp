@@ -7,6 +7,7 @@
 #include "core/config.hpp"
 #include "mapping/mapping_options.hpp"
 #include "planning/planning_options.hpp"
+#include "robot/map_localizer.hpp"
 #include "tracking/tracker_options.hpp"
 
 namespace tagalong::robot {
@@ -33,12 +34,10 @@ struct MissionOptions {
   // A new obstacle within the robot radius plus this of the path ahead
   // triggers the re-solve; farther ones wait for the next one.
   double new_obstacle_path_margin_m = 0.1;
-  // On the way back each scan is aligned to a virtual scan of the map
-  // (robot/map_localizer.hpp); a correction beyond these bounds is refused.
+  // On the way back each scan is aligned to a virtual scan of the map and
+  // fused with the odometry (robot/map_localizer.hpp).
   bool localize_on_return = true;
-  double localize_max_correction_m = 0.3;
-  double localize_max_correction_deg = 10.0;
-  double localize_max_range_m = 4.0;  // returns farther than this are not matched
+  LocalizerOptions localize;
   // The robot's own footprint on the way out is known free (it drove there),
   // even where its forward-looking laser never traced the cells, e.g. home.
   double footprint_radius_m = 0.25;
