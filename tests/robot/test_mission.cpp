@@ -17,21 +17,33 @@ using namespace tagalong;
 
 namespace {
 
-// A 4 m x 4 m room at 5 cm: walls on the border, free inside.
-OccupancyGrid room() {
-  OccupancyGrid g(80, 80, 0.05, Cell::Free);
-  for (int i = 0; i < 80; ++i) g.at(i, 0) = g.at(i, 79) = g.at(0, i) = g.at(79, i) = Cell::Occupied;
+// A w x h cell grid at 5 cm: walls on the border, free inside.
+OccupancyGrid walled(int w, int h) {
+  OccupancyGrid g(w, h, 0.05, Cell::Free);
+  for (int i = 0; i < w; ++i) g.at(i, 0) = g.at(i, h - 1) = Cell::Occupied;
+  for (int i = 0; i < h; ++i) g.at(0, i) = g.at(w - 1, i) = Cell::Occupied;
   return g;
 }
 
-// 181 beams over -90..90 deg; only the straight-ahead beam returns, at `range_m`.
-LaserScan one_beam(double range_m) {
+// A 4 m x 4 m room.
+OccupancyGrid room() { return walled(80, 80); }
+
+// `beams` beams over -90..90 deg, none returning.
+LaserScan empty_scan(int beams) {
   LaserScan s;
   s.angle_min_rad = float(-M_PI / 2);
-  s.angle_increment_rad = float(M_PI / 180);
+  s.angle_increment_rad = float(M_PI / (beams - 1));
   s.range_max_m = 8.0f;
-  s.ranges_m.assign(181, 8.0f);
-  s.valid.assign(181, 0);
+  s.ranges_m.assign(std::size_t(beams), 8.0f);
+  s.valid.assign(std::size_t(beams), 0);
+  return s;
+}
+
+LaserScan scan_like() { return empty_scan(361); }
+
+// 181 beams over -90..90 deg; only the straight-ahead beam returns, at `range_m`.
+LaserScan one_beam(double range_m) {
+  LaserScan s = empty_scan(181);
   s.ranges_m[90] = float(range_m);
   s.valid[90] = 1;
   return s;
@@ -189,26 +201,6 @@ TEST_CASE("mission in closed loop (return_obstacle): follows, maps, plans home, 
   }
 }
 
-namespace {
-
-OccupancyGrid walled(int w, int h) {
-  OccupancyGrid g(w, h, 0.05, Cell::Free);
-  for (int i = 0; i < w; ++i) g.at(i, 0) = g.at(i, h - 1) = Cell::Occupied;
-  for (int i = 0; i < h; ++i) g.at(0, i) = g.at(w - 1, i) = Cell::Occupied;
-  return g;
-}
-
-LaserScan scan_like() {
-  LaserScan s;
-  s.angle_min_rad = float(-M_PI / 2);
-  s.angle_increment_rad = float(M_PI / 360);
-  s.range_max_m = 8.0f;
-  s.ranges_m.assign(361, 8.0f);
-  s.valid.assign(361, 0);
-  return s;
-}
-
-}  // namespace
 
 TEST_CASE("map localizer: pulls a wrong pose onto the map in a room; in a featureless corridor keeps the length") {
   mapping::MappingOptions mo;
