@@ -114,6 +114,12 @@ tracking:
   region_centre_radius_m: 0  # > 0: H and C regions centred on the centroid of the points within this radius (the person's middle, not the leg); 0 = at the point, as the paper (0.25-0.4 gained little, tagalong hog-check)
   hog_shifts: 0         # > 0: H = max over the box and the boxes this many snap cells left and right (the classifier is position-sensitive); 0 = the box alone (1 gained little)
   hog_box_scale: 1.3    # HOG window = person height x 1.3 about its centre: Daimler crops show the person over rows ~5.5-33 of 36 (our measurement)
+  # HOG window raised by this share of its height: the projected person sits 0.04 H above the window's
+  # centre, Daimler positives 0.035 H below it (session 4, measured). tagalong hog-check on the 14-log
+  # suite (AUC truth box / target's points / other people) by raise: 0: 0.725/0.565/0.649,
+  # 0.04: 0.847/0.735/0.683, 0.07: 0.887/0.811/0.701, 0.1: 0.930/0.881/0.718, 0.13: 0.931/0.896/0.638;
+  # 0.1 (best on other people, within 0.001 of the best truth box). Table 1 H 0.378 -> 0.751.
+  hog_box_raise: 0.1
   hog_path: fast        # H: box area-averaged to the window, only the model's blocks (fast | resize | pyramid)
   lost_support_min: 0.05  # lost when the best particle weight exp(-D^2/2s^2) V stays below this ...
   lost_frames: 3          # ... for this many frames (our choice)

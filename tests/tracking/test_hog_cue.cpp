@@ -43,6 +43,18 @@ TEST_CASE("Local centroids put a leg point between the legs and leave a wall poi
   CHECK(leg[0].y() == doctest::Approx(-0.15));
 }
 
+TEST_CASE("HOG window: scaled about the box centre, at the window aspect, raised by a share of its height") {
+  // 96x240 box at (100, 120): centre (148, 240). Scale 1.3 -> h = 312, w = 156
+  // (aspect 0.5) -> x = 148 - 78 = 70, y = 240 - 156 = 84.
+  const cv::Rect r(100, 120, 96, 240);
+  const cv::Rect w0 = hog_window(r, 1.3, 0.5, 0.0);
+  CHECK(w0 == cv::Rect(70, 84, 156, 312));
+  // Raise 0.1: up by round(0.1 x 312) = 31 px, same size and x.
+  CHECK(hog_window(r, 1.3, 0.5, 0.1) == cv::Rect(70, 53, 156, 312));
+  // A negative raise lowers it.
+  CHECK(hog_window(r, 1.3, 0.5, -0.1) == cv::Rect(70, 115, 156, 312));
+}
+
 TEST_CASE("H cue: window at the classifier's aspect, snapped, shifted by whole cells, scored once per box") {
   TrackerOptions o;
   o.hog_box_scale = 1.0;

@@ -23,7 +23,7 @@ std::vector<double> hog_cue(RegionScorer& scorer, const cv::Mat& bgr, const std:
   std::vector<std::vector<std::size_t>> which(boxes.size());
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     if (!boxes[i]) continue;
-    const cv::Rect b = snap_box(hog_window(*boxes[i], opt.hog_box_scale, aspect), opt.hog_snap, aspect);
+    const cv::Rect b = snap_box(hog_window(*boxes[i], opt.hog_box_scale, aspect, opt.hog_box_raise), opt.hog_snap, aspect);
     // Shifts by whole snap cells keep shifted boxes on the grid, so the
     // boxes of neighbouring points still coincide.
     const int g = std::max(1, b.height / (opt.hog_snap > 0 ? opt.hog_snap : 24));

@@ -47,10 +47,10 @@ std::vector<Eigen::Vector2d> local_centroids(const std::vector<Eigen::Vector2d>&
   return out;
 }
 
-cv::Rect hog_window(const cv::Rect& r, double scale, double aspect) {
+cv::Rect hog_window(const cv::Rect& r, double scale, double aspect, double raise) {
   const int h = std::max(1, int(std::lround(r.height * scale)));
   const int w = std::max(1, int(std::lround(h * aspect)));
-  return {r.x + r.width / 2 - w / 2, r.y + r.height / 2 - h / 2, w, h};
+  return {r.x + r.width / 2 - w / 2, r.y + r.height / 2 - h / 2 - int(std::lround(raise * h)), w, h};
 }
 
 cv::Rect snap_box(const cv::Rect& box, int snap, double aspect) {

@@ -32,7 +32,8 @@ std::vector<Eigen::Vector2d> local_centroids(const std::vector<Eigen::Vector2d>&
 // The classifier window for a person box: the box's height times `scale` (the
 // margin the training crops leave around the person), at the window's
 // aspect (width / height), about the box's centre. May leave the image.
-cv::Rect hog_window(const cv::Rect& person_box_px, double scale, double window_aspect);
+// `raise`: the window moved up by this share of its height (image y grows down).
+cv::Rect hog_window(const cv::Rect& person_box_px, double scale, double window_aspect, double raise = 0.0);
 
 // `box` with its top-left corner and height on a grid of 1/snap of its
 // height, width from `aspect` (width / height); snap 0 leaves it. Neighbouring

@@ -42,6 +42,7 @@ struct TrackerOptions {
   // ~5.5-33 of 36 (mean gradient profile of set 1), i.e. with a margin of
   // 36 / 27.5 = 1.3. 1.0 = the bare person box.
   double hog_box_scale = 1.3;
+  double hog_box_raise = 0.1;  // HOG window moved up by this share of its height (see configs/paper.yaml)
   // The H and C regions of a point are those of a person standing at the
   // centroid of the points within this radius (tracking/person_region.hpp):
   // a representative point lies on one leg, about W/2 = 0.25 m from the
