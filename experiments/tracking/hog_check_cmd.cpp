@@ -22,6 +22,7 @@
 
 #include "core/command.hpp"
 #include "core/error.hpp"
+#include "experiments/tracking/legs_eval.hpp"
 #include "experiments/tracking/track_run.hpp"
 #include "io/log_reader.hpp"
 #include "laser/representative_points.hpp"
@@ -42,18 +43,6 @@ struct HogCheckCmd {
   double target_m = 0.3;     // the target's points: this near its true position
   bool json = false;
 };
-
-// Mann-Whitney AUC: P(H at a positive > H at a negative), ties count half.
-double auc(const std::vector<double>& pos, std::vector<double> neg) {
-  if (pos.empty() || neg.empty()) return NAN;
-  std::sort(neg.begin(), neg.end());
-  double s = 0;
-  for (double p : pos) {
-    const auto lo = std::lower_bound(neg.begin(), neg.end(), p), hi = std::upper_bound(neg.begin(), neg.end(), p);
-    s += double(lo - neg.begin()) + 0.5 * double(hi - lo);
-  }
-  return s / (double(pos.size()) * double(neg.size()));
-}
 
 double mean(const std::vector<double>& v) {
   double s = 0;
@@ -88,10 +77,10 @@ nlohmann::json row(const std::string& name, const Scores& s) {
   return {{"log", name},
           {"frames_with_truth_box", s.truth.size()},
           {"background_boxes", s.background.size()},
-          {"auc_truth_box", j(auc(s.truth, s.background))},
-          {"auc_projected_box", j(auc(s.projected, s.background))},
-          {"auc_target_points", j(auc(s.target_points, s.background))},
-          {"auc_other_people", j(auc(s.others, s.background))},
+          {"auc_truth_box", j(legs::auc(s.truth, s.background))},
+          {"auc_projected_box", j(legs::auc(s.projected, s.background))},
+          {"auc_target_points", j(legs::auc(s.target_points, s.background))},
+          {"auc_other_people", j(legs::auc(s.others, s.background))},
           {"mean_h_truth", j(mean(s.truth))},
           {"mean_h_projected", j(mean(s.projected))},
           {"mean_h_target_points", j(mean(s.target_points))},

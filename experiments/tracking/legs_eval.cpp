@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "laser/representative_points.hpp"
 
 namespace tagalong::legs {
 
@@ -39,6 +42,28 @@ std::vector<Scored> baseline_legs(const LaserScan& s, double jump) {
     out.push_back({c + c.normalized() * 0.06, step});
   }
   return out;
+}
+
+double auc(std::vector<double> pos, std::vector<double> neg) {
+  if (pos.empty() || neg.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(neg.begin(), neg.end());
+  double wins = 0;
+  for (double x : pos) {
+    const auto lo = std::lower_bound(neg.begin(), neg.end(), x), hi = std::upper_bound(neg.begin(), neg.end(), x);
+    wins += double(lo - neg.begin()) + 0.5 * double(hi - lo);
+  }
+  return wins / (double(pos.size()) * double(neg.size()));
+}
+
+void add_point_scores(const LaserScan& s, const std::vector<Eigen::Vector2d>& labels, const laser::LegTemplateMatcher& m,
+                      PointScores& out, double on_leg, double off_leg, double max_range) {
+  for (const auto& p : laser::representative_points(s, m.options())) {
+    if (p.range_m > max_range) continue;
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& l : labels) d = std::min(d, (l - p.xy_m).norm());
+    if (d < on_leg) out.on_leg.push_back(m.score(s, p).L);
+    else if (d > off_leg) out.off_leg.push_back(m.score(s, p).L);
+  }
 }
 
 MethodResult evaluate(const std::string& name, const std::vector<std::vector<Scored>>& det,

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include "core/laser_scan.hpp"
-#include "laser/laser_options.hpp"
+#include "laser/leg_templates.hpp"
 
 namespace tagalong::legs {
 
@@ -31,5 +31,21 @@ struct MethodResult {
 // precision-recall curve with precision made monotone (VOC all-points).
 MethodResult evaluate(const std::string& name, const std::vector<std::vector<Scored>>& detections,
                       const std::vector<std::vector<Eigen::Vector2d>>& labels, double match_radius_m);
+
+// Area under the ROC curve of a score between positives and negatives (the
+// Mann-Whitney statistic: the chance that a random positive outscores a random
+// negative, ties counting half); NaN when either side is empty.
+double auc(std::vector<double> positives, std::vector<double> negatives);
+
+// L (Eq. 5-7) as a per-point leg score, apart from the detector's placement
+// and suppression: representative points within max_range_m, within
+// on_leg_m of a labelled leg centre (the leg's surface: legs are ~0.06 m in
+// radius) against those farther than off_leg_m from every label.
+struct PointScores {
+  std::vector<double> on_leg, off_leg;
+};
+void add_point_scores(const LaserScan& scan, const std::vector<Eigen::Vector2d>& labels,
+                      const laser::LegTemplateMatcher& matcher, PointScores& out, double on_leg_m = 0.08,
+                      double off_leg_m = 0.3, double max_range_m = 8.0);
 
 }  // namespace tagalong::legs

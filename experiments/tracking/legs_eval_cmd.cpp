@@ -36,6 +36,7 @@ int run_legs(const LegsCmd& c) {
   const laser::LaserOptions lopt = laser::LaserOptions::from_yaml(root.child("laser"));
   std::vector<std::vector<legs::Scored>> tdet, bdet;
   std::vector<std::vector<Eigen::Vector2d>> labels;
+  legs::PointScores points;  // L at every representative point, on legs and off them
   for (const auto& f : files) {
     const Log log = io::read_log(f);
     if (log.legs.empty()) throw InputError(f, "legs", "no leg labels in this bag");
@@ -53,15 +54,18 @@ int run_legs(const LegsCmd& c) {
       for (const auto& d : laser::detect_legs(s, *m)) t.push_back({d.xy_m, d.score});
       tdet.push_back(std::move(t));
       bdet.push_back(legs::baseline_legs(s));
+      legs::add_point_scores(s, lab.legs_m, *m, points);
       labels.push_back(lab.legs_m);
     }
   }
   const auto t = legs::evaluate("templates", tdet, labels, c.radius);
   const auto b = legs::evaluate("baseline", bdet, labels, c.radius);
+  const double point_auc = legs::auc(points.on_leg, points.off_leg);
   if (c.json) {
     nlohmann::json j = {{"methods", nlohmann::json::array()}};
     for (const auto& r : {t, b})
       j["methods"].push_back({{"name", r.name}, {"scans", r.scans}, {"precision", r.precision}, {"recall", r.recall}, {"ap", r.ap}});
+    j["methods"][0]["point_auc"] = point_auc;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "leg detection on " << files.size() << " bags, " << t.scans << " labelled scans, " << t.labels
@@ -70,6 +74,9 @@ int run_legs(const LegsCmd& c) {
     for (const auto& r : {t, b})
       std::cout << "| " << r.name << " | " << r.precision << " | " << r.recall << " | " << r.ap << " | " << r.detections
                 << " |\n";
+    std::cout << "L (Eq. 5-7) per representative point within 8 m: AUC " << point_auc << " between the "
+              << points.on_leg.size() << " points within 0.08 m of a labelled leg and the " << points.off_leg.size()
+              << " farther than 0.3 m from every leg (0.5 = chance)\n";
   }
   return 0;
 }

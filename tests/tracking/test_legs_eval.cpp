@@ -1,3 +1,4 @@
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,14 @@ TEST_CASE("Leg detection scoring: greedy matching, precision/recall at best F1, 
   // F1: 0.667 at the first, 0.667 at the last (p .5, r 1): the first is kept.
   CHECK(r.precision == doctest::Approx(1.0));
   CHECK(r.recall == doctest::Approx(0.5));
+}
+
+TEST_CASE("Point AUC: the chance a positive outscores a negative, ties half") {
+  // Pairs (pos, neg): 3 beats 2, 1, 0 (3); 1 loses to 2, ties 1 (0.5), beats 0 (1): 4.5 of 6.
+  CHECK(legs::auc({3, 1}, {2, 1, 0}) == doctest::Approx(0.75));
+  CHECK(legs::auc({0}, {1, 2}) == doctest::Approx(0.0));
+  CHECK(std::isnan(legs::auc({}, {1})));
+  CHECK(std::isnan(legs::auc({1}, {})));
 }
 
 TEST_CASE("Template and baseline leg detectors find the legs of a synthetic person") {
@@ -66,5 +75,8 @@ TEST_CASE("tagalong legs-eval on the labelled leg_tracker bags") {
       CHECK(m[k].get<double>() <= 1.0);
     }
   }
+  const double point_auc = j["methods"][0]["point_auc"].get<double>();
+  CHECK(point_auc > 0.0);
+  CHECK(point_auc < 1.0);
   CHECK(test::run_tagalong("legs-eval --bags " + tmp.file("none")) == 2);
 }
