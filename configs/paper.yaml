@@ -84,7 +84,8 @@ jitter:
 # --- laser: representative points and leg templates (section 3.2) ---
 laser:
   leg_gap_m: 0.5        # W of Eq. 1-2, 7; the paper gives no value (our choice, spans an open stance)
-  t_max_mm: 700         # T_max of Eq. 5 (paper, section 6.2)
+  t_max_mm: 700         # T_max of Eq. 5 (paper, section 6.2); the differences D - U are read clipped to [0, T_max]
+                        # (a nearer beam costs T_max, not 2 T_max: legs-eval point AUC of L 0.486 -> 0.591)
   leg_radius_m: 0.06    # leg cross-section used to draw the templates (our choice)
   gap_min_depth_m: 0.1  # Eq. 1 fills a beam only if both sides are nearer by this (our reading, noise margin)
   sample_bin_m: 0.01    # templates sampled per distance in 1 cm bins (A depends on U, Eq. 7)

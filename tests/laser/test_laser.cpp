@@ -91,7 +91,7 @@ TEST_CASE("Each leg template is the best match for a leg pair drawn in its own s
       double other = 0;
       const auto& T = m.sampled(o, U);
       for (int k = -A; k <= A; ++k) {
-        const double d = std::clamp(1000.0 * (s.ranges_m[std::size_t(beams / 2 + k)] - U), -700.0, 700.0);
+        const double d = std::clamp(1000.0 * (s.ranges_m[std::size_t(beams / 2 + k)] - U), 0.0, 700.0);
         other += std::abs(d - T[std::size_t(k + A)]);
       }
       CHECK(other > sc.S);
@@ -110,6 +110,39 @@ TEST_CASE("Each leg template is the best match for a leg pair drawn in its own s
   const LegTemplateMatcher mp(per, kInc, 10.0);
   CHECK(mp.score(wall, p).L == doctest::Approx(m.score(wall, p).L / (2 * A + 1)));
   CHECK(mp.score(wall, p).S == doctest::Approx(m.score(wall, p).S));
+}
+
+TEST_CASE("Eq. 5-6: a beam nearer than U costs T_max, no more, like an empty beam") {
+  // One template (a single leg), background at 5 m (beyond T_max). The
+  // window's beams off the leg match the template's T_max exactly; putting an
+  // object 1 m nearer than U on n of them adds exactly n T_max to S: their
+  // difference D - U = -1000 mm reads as 0 (clipped to [0, T_max]), the
+  // template says T_max there. A clip at -T_max would have added 2 n T_max.
+  LaserOptions opt;
+  opt.per_beam_score = false;
+  opt.templates = {{"one", {{0.0, 0.0}}}};
+  const double U = 2.0;
+  const int beams = 181, c = beams / 2;
+  const LegTemplateMatcher m(opt, kInc, 10.0);
+  const int A = m.half_width_beams(U);
+  const auto& T = m.sampled(0, U);
+  LaserScan s = flat_scan(beams, 5.0f);
+  for (int k = -A; k <= A; ++k)
+    if (T[std::size_t(k + A)] < opt.t_max_mm) s.ranges_m[std::size_t(c + k)] = float(U + T[std::size_t(k + A)] / 1000.0);
+  s.sanitize();
+  RepresentativePoint p;
+  p.beam = std::size_t(c);
+  p.range_m = U;
+  const LegScore clean = m.score(s, p);
+  CHECK(clean.S < 0.5);  // float rounding of the drawn ranges only
+  CHECK(clean.L == doctest::Approx(2.0 * A * opt.t_max_mm - clean.S));
+  // The outermost 4 beams on one side carry the nearer object.
+  REQUIRE(T[0] == doctest::Approx(opt.t_max_mm));
+  for (int k = 0; k < 4; ++k) s.ranges_m[std::size_t(c - A + k)] = float(U - 1.0);
+  s.sanitize();
+  const LegScore near = m.score(s, p);
+  CHECK(near.S - clean.S == doctest::Approx(4 * opt.t_max_mm));
+  CHECK(near.L == doctest::Approx(clean.L - 4 * opt.t_max_mm));
 }
 
 TEST_CASE("Laser options read from YAML and reject bad values") {

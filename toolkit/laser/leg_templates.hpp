@@ -28,7 +28,8 @@ class LegTemplateMatcher {
   // T_i(k) in mm for template i at range U, k = -A..A (size 2A+1).
   const std::vector<float>& sampled(std::size_t template_index, double range_m) const;
   int half_width_beams(double range_m) const;
-  // Score of one point; beams outside the scan or invalid read as T_max.
+  // Score of one point; beams outside the scan or invalid read as T_max, the
+  // observed differences D - U are clipped to [0, T_max] (see the source).
   LegScore score(const LaserScan& scan, const RepresentativePoint& p) const;
   std::vector<LegScore> score_all(const LaserScan& scan, const std::vector<RepresentativePoint>& pts) const;
   double angle_increment_rad() const { return inc_; }
