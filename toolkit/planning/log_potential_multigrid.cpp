@@ -215,6 +215,8 @@ struct MultigridCache : SolverCache {
   std::vector<Level> levels;
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta, rhs, diag_shift;
+  std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
+  std::vector<int> expo;
   bool linear_mode = false;  // apply_a adds diag_shift (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
@@ -299,33 +301,98 @@ struct MultigridCache : SolverCache {
   }
 
   // F and the Jacobian's fine-level values at U; returns max |F| over active unknowns.
+  //
+  // Why psi is split into mantissa and binary exponent: a row needs the four
+  // ratios psi_n / psi_x = exp(U_x - U_n). Four exp calls per row were the
+  // largest single cost of a Newton step; with psi_c = mant_c 2^-expo_c
+  // (mant in (1/2, 1], one exp per cell) a ratio is mant_n / mant_x times a
+  // power of two from a table, whatever the size of U (a maze's 10^6 nats).
+  // Rows whose exponents differ by more than the table (only far from the
+  // solution: there neighbours differ by at most ln 4) take the exact path.
   double evaluate(const std::vector<double>& u) {
     Level& L = levels[0];
+    const int ncell = width * height;
+    mant.resize(ncell);
+    expo.resize(ncell);
     double worst = 0;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : worst) if (L.n > kParallelRows)
-    for (int k = 0; k < L.n; ++k) {
-      L.val[L.diag[k]] = 1.0;
-      if (!active[k]) {
-        for (int q = 0; q < 4; ++q)
-          if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = 0.0;
-        F[k] = 0;
+#pragma omp parallel num_threads(threads) if (L.n > kParallelRows)
+    {
+#pragma omp for schedule(static)
+      for (int c = 0; c < ncell; ++c) split_psi(u[c], mant[c], expo[c]);
+#pragma omp for schedule(static) reduction(max : worst)
+      for (int k = 0; k < L.n; ++k) worst = std::max(worst, evaluate_row(u, k));
+    }
+    return worst;
+  }
+
+  // psi = exp(-U) = mant 2^-expo, mant in (1/2, 1]; mant = 0 for U = +inf or
+  // beyond the exponent's range (those rows take the exact path).
+  static void split_psi(double u, double& m, int& e) {
+    // ln 2 in two parts (fdlibm's): k * kLn2Hi is exact for k < 2^21, so the
+    // remainder t is exact to rounding whatever the size of U.
+    constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+    constexpr double kInvLn2 = 1.44269504088896338700e+00;
+    if (!(u < 1.4e6)) {  // +inf, or so large that k * kLn2Hi might round
+      m = 0.0;
+      e = u < kInf ? kFarExpo : 0;
+      return;
+    }
+    const int k = int(u * kInvLn2);  // u >= 0
+    const double t = (u - k * kLn2Hi) - k * kLn2Lo;
+    m = std::exp(-t);
+    e = k;
+  }
+
+  double evaluate_row(const std::vector<double>& u, int k) {
+    Level& L = levels[0];
+    L.val[L.diag[k]] = 1.0;
+    if (!active[k]) {
+      for (int q = 0; q < 4; ++q)
+        if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = 0.0;
+      F[k] = 0;
+      return 0.0;
+    }
+    const int x = cell_of[k];
+    double e[4], s = 0;
+    bool exact = mant[x] == 0.0;
+    for (int q = 0; q < 4 && !exact; ++q) {
+      const int n = nb_cell[k][q];
+      if (n < 0 || (mant[n] == 0.0 && expo[n] == 0)) {
+        e[q] = 0.0;  // off the map or +inf
         continue;
       }
+      const int d = expo[x] - expo[n];
+      if (mant[n] == 0.0 || d > kPow2Span || d < -kPow2Span) exact = true;
+      else s += (e[q] = mant[n] * pow2_table()[d + kPow2Span]);
+    }
+    if (exact) {
       double un[4];
       double mu = kInf;
       for (int q = 0; q < 4; ++q) {
         un[q] = nb_cell[k][q] >= 0 ? u[nb_cell[k][q]] : kInf;
         mu = std::min(mu, un[q]);
       }
-      double e[4], s = 0;
+      s = 0;
       for (int q = 0; q < 4; ++q) s += (e[q] = un[q] < kInf ? std::exp(mu - un[q]) : 0.0);
-      F[k] = u[cell_of[k]] - (kLn4 + mu - std::log(s));
-      worst = std::max(worst, std::abs(F[k]));
-      const double inv = 1.0 / s;
-      for (int q = 0; q < 4; ++q)
-        if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = -e[q] * inv;
+      F[k] = u[x] - (kLn4 + mu - std::log(s));
+    } else {
+      F[k] = std::log(s / (4.0 * mant[x]));  // ln(sum psi_n / (4 psi_x))
     }
-    return worst;
+    const double inv = 1.0 / s;
+    for (int q = 0; q < 4; ++q)
+      if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = -e[q] * inv;
+    return std::abs(F[k]);
+  }
+
+  static constexpr int kPow2Span = 60;
+  static constexpr int kFarExpo = 1 << 30;  // marks a finite U beyond split_psi's range
+  static const double* pow2_table() {
+    static const std::array<double, 2 * kPow2Span + 1> t = [] {
+      std::array<double, 2 * kPow2Span + 1> a{};
+      for (int d = -kPow2Span; d <= kPow2Span; ++d) a[d + kPow2Span] = std::ldexp(1.0, d);
+      return a;
+    }();
+    return t.data();
   }
 
   void galerkin() {
@@ -371,7 +438,10 @@ struct MultigridCache : SolverCache {
   }
 
   // K-cycle on level c (Notay and Vassilevski): two coarse cycles
-  // accelerated by a minimal-residual (GCR) combination, on C.b into C.x.
+  // accelerated by a minimal-residual (GCR) combination, on C.b into C.x;
+  // the second only where the first reduced the residual by less than
+  // kKcycleSecond (their t = 0.25).
+  static constexpr double kKcycleSecond = 0.25;
   void kcycle(std::size_t c) {
     Level& C = levels[c];
     std::vector<double>& b0 = C.b0;
@@ -381,7 +451,15 @@ struct MultigridCache : SolverCache {
     spmv(C, C.y, C.w1);  // w1 = A v1
     const double w11 = dot(C.w1, C.w1);
     if (!(w11 > 0)) return;
-    const double a1 = dot(C.w1, b0) / w11;
+    const double w1b = dot(C.w1, b0), a1 = w1b / w11;
+    // Notay's test: the second cycle only if the first left more than
+    // kKcycleSecond of the residual (|r1|^2 = |b0|^2 - a1 (w1 . b0)).
+    const double bb = dot(b0, b0);
+    if (bb - a1 * w1b <= kKcycleSecond * kKcycleSecond * bb) {
+      for (int i = 0; i < C.n; ++i) C.x[i] = a1 * C.y[i];
+      C.b = b0;
+      return;
+    }
     for (int i = 0; i < C.n; ++i) C.b[i] = b0[i] - a1 * C.w1[i];  // r1
     {
       vcycle(c);
