@@ -201,6 +201,26 @@ void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) 
   }
 }
 
+// The finest level as the cycle sees it: Newton's Jacobian has a unit
+// diagonal and at most four off-diagonal entries a row, so a row is its four
+// neighbour unknowns (the row itself, with weight 0, where there is none) and
+// the entries in float. Why not the CSR level: half the bytes a row and no
+// indirection, on the level that is half of every cycle's work; float is
+// enough for a preconditioner (the Krylov product stays in double).
+struct FineRow {
+  int nb[4];
+  float w[4];
+};
+
+void gauss_seidel_fine(const std::vector<FineRow>& A, const std::vector<double>& b, std::vector<double>& x, bool forward) {
+  const int n = int(A.size());
+  for (int k = 0; k < n; ++k) {
+    const int i = forward ? k : n - 1 - k;
+    const FineRow& a = A[i];
+    x[i] = b[i] - (a.w[0] * x[a.nb[0]] + a.w[1] * x[a.nb[1]]) - (a.w[2] * x[a.nb[2]] + a.w[3] * x[a.nb[3]]);
+  }
+}
+
 }  // namespace
 
 // The solver state kept with a potential for warm re-solves.
@@ -213,6 +233,7 @@ struct MultigridCache : SolverCache {
   std::vector<std::array<int, 4>> nb_pos;   // per unknown: nnz position of that neighbour or -1
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
+  std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta, rhs, diag_shift;
   std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
@@ -271,6 +292,12 @@ struct MultigridCache : SolverCache {
       L.ptr[k + 1] = int(L.col.size());
     }
     L.val.assign(L.col.size(), 0.0);
+    fine.resize(n);
+    for (int k = 0; k < n; ++k)
+      for (int q = 0; q < 4; ++q) {
+        fine[k].nb[q] = nb_pos[k][q] >= 0 ? L.col[nb_pos[k][q]] : k;
+        fine[k].w[q] = 0.0f;
+      }
     active.assign(n, 1);
     const double tb = thread_cpu_ms();
     // Coarsen until a dense LU is cheap (every unknown is connected to the
@@ -295,9 +322,12 @@ struct MultigridCache : SolverCache {
     rhs.assign(n, 0.0);
     diag_shift.assign(n, 0.0);
     for (auto* v : {&r_, &rhat_, &p_, &v_, &ph_, &s_, &sh_, &t_, &saved}) v->assign(n, 0.0);
-    if (trace_enabled())
-      std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f\n", tb - ta, tc - tb,
-                   thread_cpu_ms() - tc);
+    if (trace_enabled()) {
+      std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
+                   tc - tb, thread_cpu_ms() - tc);
+      for (const Level& lv : levels) std::fprintf(stderr, " %d (%zu)", lv.n, lv.col.size());
+      std::fprintf(stderr, "\n");
+    }
   }
 
   // F and the Jacobian's fine-level values at U; returns max |F| over active unknowns.
@@ -347,8 +377,10 @@ struct MultigridCache : SolverCache {
     Level& L = levels[0];
     L.val[L.diag[k]] = 1.0;
     if (!active[k]) {
-      for (int q = 0; q < 4; ++q)
+      for (int q = 0; q < 4; ++q) {
         if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = 0.0;
+        fine[k].w[q] = 0.0f;
+      }
       F[k] = 0;
       return 0.0;
     }
@@ -379,8 +411,11 @@ struct MultigridCache : SolverCache {
       F[k] = std::log(s / (4.0 * mant[x]));  // ln(sum psi_n / (4 psi_x))
     }
     const double inv = 1.0 / s;
-    for (int q = 0; q < 4; ++q)
-      if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = -e[q] * inv;
+    for (int q = 0; q < 4; ++q) {
+      const double v = nb_pos[k][q] >= 0 ? -e[q] * inv : 0.0;
+      if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = v;
+      fine[k].w[q] = float(v);
+    }
     return std::abs(F[k]);
   }
 
@@ -426,15 +461,25 @@ struct MultigridCache : SolverCache {
       return;
     }
     std::fill(L.x.begin(), L.x.end(), 0.0);
-    gauss_seidel(L, true);
-    spmv(L, L.x, L.r);
     Level& C = levels[l + 1];
     std::fill(C.b.begin(), C.b.end(), 0.0);
-    for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - L.r[i];
+    if (l == 0) {
+      gauss_seidel_fine(fine, L.b, L.x, true);
+      for (int i = 0; i < L.n; ++i) {  // restrict b - A x
+        const FineRow& a = fine[i];
+        C.b[L.agg[i]] += L.b[i] - L.x[i] - (a.w[0] * L.x[a.nb[0]] + a.w[1] * L.x[a.nb[1]]) -
+                         (a.w[2] * L.x[a.nb[2]] + a.w[3] * L.x[a.nb[3]]);
+      }
+    } else {
+      gauss_seidel(L, true);
+      spmv(L, L.x, L.r);
+      for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - L.r[i];
+    }
     if (l + 2 < levels.size()) kcycle(l + 1);
     else vcycle(l + 1);  // the coarsest level: an exact solve
     for (int i = 0; i < L.n; ++i) L.x[i] += C.x[L.agg[i]];
-    gauss_seidel(L, false);
+    if (l == 0) gauss_seidel_fine(fine, L.b, L.x, false);
+    else gauss_seidel(L, false);
   }
 
   // K-cycle on level c (Notay and Vassilevski): two coarse cycles
