@@ -19,6 +19,18 @@ FreeMask all_free(int w, int h) {
   return m;
 }
 void block(FreeMask& m, int x, int y) { m.free[std::size_t(y) * m.width + x] = 0; }
+// A w x h map with each cell a wall with probability `fraction` (seed
+// `seed`), then cell `keep` freed (the goal).
+FreeMask random_walls(int w, int h, double fraction, unsigned seed, Eigen::Vector2i keep) {
+  FreeMask m = all_free(w, h);
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution wall(fraction);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (wall(rng)) block(m, x, y);
+  m.free[std::size_t(keep.y()) * w + keep.x()] = 1;
+  return m;
+}
 
 // A disc of radius R around the centre cell (R + 1, R + 1).
 FreeMask disc(int R) {
@@ -109,13 +121,7 @@ TEST_CASE("a serpentine maze: red-black SOR and the direct solve agree, and the 
 }
 
 TEST_CASE("residual is the relative Laplace residual and both solvers stop below the stated tolerance") {
-  std::mt19937 rng(7);
-  FreeMask m = all_free(48, 40);
-  std::bernoulli_distribution wall(0.2);
-  for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x)
-      if (wall(rng)) block(m, x, y);
-  m.free[5 * 48 + 5] = 1;
+  const FreeMask m = random_walls(48, 40, 0.2, 7, {5, 5});
   PlanningOptions o;
   o.residual_tol = 1e-7;
   SolveStats ss, sd;
@@ -247,13 +253,7 @@ TEST_CASE("multigrid: a serpentine maze and a random-wall map equal the direct s
     for (int x = 0; x < w; ++x)
       if (x == 0 || y == 0 || x == w - 1 || y == h - 1 || y % 2 == 0) block(maze, x, y);
   for (int y = 2; y < h - 1; y += 2) maze.free[std::size_t(y) * w + ((y / 2) % 2 ? w - 2 : 1)] = 1;
-  FreeMask rnd = all_free(90, 70);
-  std::mt19937 rng(11);
-  std::bernoulli_distribution wall(0.25);
-  for (int y = 0; y < rnd.height; ++y)
-    for (int x = 0; x < rnd.width; ++x)
-      if (wall(rng)) block(rnd, x, y);
-  rnd.free[10 * 90 + 10] = 1;
+  const FreeMask rnd = random_walls(90, 70, 0.25, 11, {10, 10});
   for (auto [mask, goal] : {std::pair{maze, Eigen::Vector2i(1, 1)}, std::pair{rnd, Eigen::Vector2i(10, 10)}}) {
     PlanningOptions o;
     o.residual_tol = 1e-10;
@@ -319,13 +319,7 @@ TEST_CASE("multigrid's linear form: the same potential as Newton alone, a Newton
   // The random-wall map of the test above and the disc: the linear form
   // (the default) must be kept, not fall back, and agree with Newton to the
   // end and with the direct solve.
-  FreeMask rnd = all_free(90, 70);
-  std::mt19937 rng(11);
-  std::bernoulli_distribution wall(0.25);
-  for (int y = 0; y < rnd.height; ++y)
-    for (int x = 0; x < rnd.width; ++x)
-      if (wall(rng)) block(rnd, x, y);
-  rnd.free[10 * 90 + 10] = 1;
+  const FreeMask rnd = random_walls(90, 70, 0.25, 11, {10, 10});
   const int R = 60;
   for (auto [mask, goal] : {std::pair{rnd, Eigen::Vector2i(10, 10)}, std::pair{disc(R), Eigen::Vector2i(R + 1, R + 1)}}) {
     PlanningOptions o;
