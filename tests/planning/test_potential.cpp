@@ -30,6 +30,18 @@ FreeMask disc(int R) {
   return m;
 }
 
+// 90x70 cells, a quarter of them walls (seed 11), the goal cell (10, 10) free.
+FreeMask random_walls() {
+  FreeMask m = all_free(90, 70);
+  std::mt19937 rng(11);
+  std::bernoulli_distribution wall(0.25);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (wall(rng)) block(m, x, y);
+  m.free[10 * 90 + 10] = 1;
+  return m;
+}
+
 // Largest |psi - analytic| for 4 <= r <= R - 4. On the 5-point lattice the
 // harmonic function with a unit point source is the potential kernel
 // a(x) = (2/pi) ln|x| + (2 gamma + ln 8)/pi + O(|x|^-2) (Spitzer), so
@@ -247,13 +259,7 @@ TEST_CASE("multigrid: a serpentine maze and a random-wall map equal the direct s
     for (int x = 0; x < w; ++x)
       if (x == 0 || y == 0 || x == w - 1 || y == h - 1 || y % 2 == 0) block(maze, x, y);
   for (int y = 2; y < h - 1; y += 2) maze.free[std::size_t(y) * w + ((y / 2) % 2 ? w - 2 : 1)] = 1;
-  FreeMask rnd = all_free(90, 70);
-  std::mt19937 rng(11);
-  std::bernoulli_distribution wall(0.25);
-  for (int y = 0; y < rnd.height; ++y)
-    for (int x = 0; x < rnd.width; ++x)
-      if (wall(rng)) block(rnd, x, y);
-  rnd.free[10 * 90 + 10] = 1;
+  const FreeMask rnd = random_walls();
   for (auto [mask, goal] : {std::pair{maze, Eigen::Vector2i(1, 1)}, std::pair{rnd, Eigen::Vector2i(10, 10)}}) {
     PlanningOptions o;
     o.residual_tol = 1e-10;
@@ -319,13 +325,7 @@ TEST_CASE("multigrid's linear form: the same potential as Newton alone, a Newton
   // The random-wall map of the test above and the disc: the linear form
   // (the default) must be kept, not fall back, and agree with Newton to the
   // end and with the direct solve.
-  FreeMask rnd = all_free(90, 70);
-  std::mt19937 rng(11);
-  std::bernoulli_distribution wall(0.25);
-  for (int y = 0; y < rnd.height; ++y)
-    for (int x = 0; x < rnd.width; ++x)
-      if (wall(rng)) block(rnd, x, y);
-  rnd.free[10 * 90 + 10] = 1;
+  const FreeMask rnd = random_walls();
   const int R = 60;
   for (auto [mask, goal] : {std::pair{rnd, Eigen::Vector2i(10, 10)}, std::pair{disc(R), Eigen::Vector2i(R + 1, R + 1)}}) {
     PlanningOptions o;
