@@ -19,18 +19,6 @@ FreeMask all_free(int w, int h) {
   return m;
 }
 void block(FreeMask& m, int x, int y) { m.free[std::size_t(y) * m.width + x] = 0; }
-// A w x h map with each cell a wall with probability `fraction` (seed
-// `seed`), then cell `keep` freed (the goal).
-FreeMask random_walls(int w, int h, double fraction, unsigned seed, Eigen::Vector2i keep) {
-  FreeMask m = all_free(w, h);
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution wall(fraction);
-  for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x)
-      if (wall(rng)) block(m, x, y);
-  m.free[std::size_t(keep.y()) * w + keep.x()] = 1;
-  return m;
-}
 
 // A disc of radius R around the centre cell (R + 1, R + 1).
 FreeMask disc(int R) {
@@ -39,6 +27,20 @@ FreeMask disc(int R) {
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x)
       if (std::hypot(x - c, y - c) > R) block(m, x, y);
+  return m;
+}
+
+// A w x h map with each cell a wall with probability `fraction` (seed
+// `seed`), then cell `keep` freed (the goal). The multigrid tests use
+// random_walls(90, 70, 0.25, 11, {10, 10}).
+FreeMask random_walls(int w, int h, double fraction, unsigned seed, Eigen::Vector2i keep) {
+  FreeMask m = all_free(w, h);
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution wall(fraction);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (wall(rng)) block(m, x, y);
+  m.free[std::size_t(keep.y()) * w + keep.x()] = 1;
   return m;
 }
 
