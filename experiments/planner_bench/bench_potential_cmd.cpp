@@ -64,6 +64,22 @@ Diff max_rel_diff(const planning::LogPotential& a, const planning::LogPotential&
   return d;
 }
 
+// Largest distance (cells) from a point of one path to the nearest point of
+// the other, both ways (the discrete Hausdorff distance); +inf if either is empty.
+double path_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  if (a.empty() || b.empty()) return planning::kInf;
+  auto one_way = [](const std::vector<Eigen::Vector2d>& p, const std::vector<Eigen::Vector2d>& q) {
+    double worst = 0;
+    for (const auto& x : p) {
+      double best = planning::kInf;
+      for (const auto& y : q) best = std::min(best, (x - y).squaredNorm());
+      worst = std::max(worst, best);
+    }
+    return std::sqrt(worst);
+  };
+  return std::max(one_way(a, b), one_way(b, a));
+}
+
 int run(const Options& o) {
   // Without --maps the shared data's MovingAI folder is the default; name the
   // folder looked for, so a machine without ../shared/data says what is missing.
@@ -78,9 +94,9 @@ int run(const Options& o) {
               << "wall ms, then [process CPU ms]\n\n"
               << "| map | unknowns | multigrid ms [CPU] (Newton steps, BiCGStab its) | red-black GS ms [CPU] (sweeps) | speed-up "
                  "vs GS | direct ms | speed-up vs direct | direct residual | max rel. diff MG vs direct (cells reachable "
-                 "in one only) | re-solve ms [CPU] (Newton steps) | re-solve vs full (cells reachable in one only) | plain "
-                 "SOR: U(start), descent | Laplace path |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                 "in one only) | re-solve ms [CPU] (Newton steps) | re-solve vs full (cells reachable in one only) | re-solve "
+                 "path vs full-solve path, cells | plain SOR: U(start), descent | Laplace path |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& name : o.names) {
     const std::string path = (fs::path(dir) / (name + ".map")).string();
     const OccupancyGrid g = io::read_movingai_map(path);
@@ -142,6 +158,14 @@ int run(const Options& o) {
     const double resolve_cpu_ms = cpu_ms() - c_rs;
     const planning::LogPotential full2 = planning::solve_multigrid(m2, goal, po);
     const Diff diff_resolve = max_rel_diff(pot, full2);
+    // The path the robot would take: descents on the re-solved and on the
+    // fully solved potential, from the same start.
+    const Eigen::Vector2d s0(start.x() + 0.5, start.y() + 0.5);
+    const planning::Descent d_re = planning::descend(m2, pot, s0), d_full = planning::descend(m2, full2, s0);
+    const bool paths_reach = d_re.status == planning::DescentStatus::Reached && d_full.status == planning::DescentStatus::Reached;
+    // A 3x3 block in a one-cell corridor cuts the start off: no path in either field.
+    const bool start_cut_off = !full2.reachable(start.x(), start.y());
+    const double path_gap = path_distance(d_re.points, d_full.points);
     const double speedup = sr.time_ms / sm.time_ms;
     nlohmann::json row = {{"map", name},
                           {"unknowns", sm.unknowns},
@@ -169,20 +193,24 @@ int run(const Options& o) {
                           {"resolve_residual", sw.residual},
                           {"resolve_max_rel_diff_to_full", diff_resolve.worst},
                           {"resolve_cells_reachable_in_one_only", diff_resolve.support_mismatch},
+                          {"resolve_paths_reached", paths_reach},
+                          {"resolve_start_cut_off", start_cut_off},
+                          {"resolve_path_vs_full_cells", path_gap},
                           {"laplace_reached", d.status == planning::DescentStatus::Reached}};
     rows.push_back(row);
-    if (!o.json)
-      std::cout << "| " << name << " | " << sm.unknowns << " | " << std::fixed << std::setprecision(1) << sm.time_ms
-                << " [" << mg_cpu_ms << "] (" << sm.iterations << ", " << sm.linear_iterations << ") | " << sr.time_ms << " [" << ref_cpu_ms << "] ("
-                << sr.iterations << (ref_converged ? "" : ", NOT converged") << ") | " << (ref_converged ? "" : ">= ")
-                << speedup << "x | " << sd.time_ms << " | " << sd.time_ms / sm.time_ms << "x | " << std::scientific
-                << std::setprecision(1) << sd.residual << " | " << diff_direct.worst << " (" << diff_direct.support_mismatch
-                << ")" << std::fixed << " | " << sw.time_ms << " [" << resolve_cpu_ms << "] (" << sw.iterations << ") | " << std::scientific
-                << diff_resolve.worst << " (" << diff_resolve.support_mismatch << ")" << std::fixed << " | "
-                << std::setprecision(17)
-                << plain.at(start.x(), start.y()) << std::setprecision(1) << ", " << pd.steps
-                << (pd.reached ? " (reached)" : " (stalled)") << " | "
-                << (d.status == planning::DescentStatus::Reached ? "reached" : "STALLED") << " |\n";
+    if (o.json) continue;
+    std::cout << "| " << name << " | " << sm.unknowns << " | " << std::fixed << std::setprecision(1) << sm.time_ms << " ["
+              << mg_cpu_ms << "] (" << sm.iterations << ", " << sm.linear_iterations << ") | " << sr.time_ms << " [" << ref_cpu_ms
+              << "] (" << sr.iterations << (ref_converged ? "" : ", NOT converged") << ") | " << (ref_converged ? "" : ">= ")
+              << speedup << "x | " << sd.time_ms << " | " << sd.time_ms / sm.time_ms << "x | " << std::scientific
+              << std::setprecision(1) << sd.residual << " | " << diff_direct.worst << " (" << diff_direct.support_mismatch << ")"
+              << std::fixed << " | " << sw.time_ms << " [" << resolve_cpu_ms << "] (" << sw.iterations << ") | "
+              << std::scientific << diff_resolve.worst << " (" << diff_resolve.support_mismatch << ") | ";
+    if (start_cut_off) std::cout << "start cut off";
+    else std::cout << path_gap << (paths_reach ? "" : " (a descent STALLED)");
+    std::cout << std::fixed << " | " << std::setprecision(17) << plain.at(start.x(), start.y()) << std::setprecision(1) << ", "
+              << pd.steps << (pd.reached ? " (reached)" : " (stalled)") << " | "
+              << (d.status == planning::DescentStatus::Reached ? "reached" : "STALLED") << " |\n";
   }
   if (o.json) std::cout << nlohmann::json{{"tolerance", o.tol}, {"threads", o.threads}, {"rows", rows}}.dump(2) << "\n";
   return 0;
