@@ -787,6 +787,12 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
   // front reached them (a breadth-first order meets itself with jumps of tens
   // in U where a fast corridor front and a slow room front collide).
   const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  // ln of the decay ratio for m unvalued and k valued free neighbours (see
+  // the header), tabulated: the guess is the set-up's largest loop.
+  double log_ratio[5][5] = {};
+  for (int m = 0; m <= 4; ++m)
+    for (int k = 1; k + m <= 4; ++k)
+      log_ratio[m][k] = std::log(m == 0 ? k / 4.0 : (2.0 - std::sqrt(std::max(0.0, 4.0 - double(m * k)))) / m);
   auto guess = [&](int c) {
     const int ix = c % w, iy = c / w;
     double mu = kInf, un[4];
@@ -799,12 +805,12 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
       if (un[q] < kInf) mu = std::min(mu, un[q]), ++k;
       else ++m;
     }
+    if (k == 1) return mu - log_ratio[m][k];  // most cells: one valued neighbour, no exp or log
     double s = 0;
     for (double v : un)
-      if (v < kInf) s += std::exp(mu - v);
+      if (v < kInf) s += v == mu ? 1.0 : std::exp(mu - v);
     const double ubar = mu - std::log(s / k);  // log-mean-exp of the valued neighbours
-    const double ratio = m == 0 ? k / 4.0 : (2.0 - std::sqrt(std::max(0.0, 4.0 - double(m * k)))) / m;
-    return ubar - std::log(ratio);
+    return ubar - log_ratio[m][k];
   };
   const std::shared_ptr<MultigridCache> mg = take_cache();
   std::vector<int>& order = mg->order;
