@@ -81,3 +81,48 @@ TEST_CASE("Bad input is counted and the builder carries on with odometry") {
   CHECK(build_trajectory(empty, Matcher::PlIcp).poses.empty());
   CHECK(build_trajectory(empty, Matcher::PclIcp).pairs == 0);
 }
+
+TEST_CASE("Scans are matched against the last keyframe, a new one after keyframe_trans_m") {
+  // 0.1 m straight steps through the office scene (a 10 Hz log), exact odometry.
+  const auto s = scene::office_scene();
+  Log log;
+  Rng rng(11);
+  scene::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  for (int k = 0; k < 25; ++k) {
+    const Pose2 truth(-2.0 + 0.1 * k, 0.2, 0.0);
+    log.reference_poses.push_back(truth);
+    log.scan_odometry.push_back(truth);
+    log.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+  }
+  MappingOptions opt;
+  opt.keyframe_trans_m = 0.25;  // moved 0.3 m at the third scan after a keyframe
+  const TrajectoryResult kf = build_trajectory(log, Matcher::PlIcp, opt);
+  REQUIRE(kf.reports.size() == log.scans.size());
+  for (std::size_t k = 1; k < log.scans.size(); ++k) {
+    CHECK(kf.reports[k].matched);
+    CHECK(kf.reports[k].reference_scan == 3 * ((k - 1) / 3));  // 0 0 0 3 3 3 6 ...
+  }
+  // Every pose within a few mm of the truth (the odometry frame starts at the truth).
+  for (std::size_t k = 0; k < log.scans.size(); ++k) {
+    CHECK((kf.poses[k].translation() - log.reference_poses[k].translation()).norm() < 0.01);
+    CHECK(rot_err_deg(kf.poses[k], log.reference_poses[k]) < 0.2);
+  }
+  // Keyframes off (0, 0): every scan against the previous one.
+  opt.keyframe_trans_m = 0;
+  opt.keyframe_rot_deg = 0;
+  const TrajectoryResult each = build_trajectory(log, Matcher::PlIcp, opt);
+  for (std::size_t k = 1; k < log.scans.size(); ++k) CHECK(each.reports[k].reference_scan == k - 1);
+  // A turn alone starts a keyframe too: 4 deg per scan, keyframe_rot_deg 10 -> every third scan.
+  Log turn;
+  for (int k = 0; k < 10; ++k) {
+    const Pose2 truth(0.5, 0.3, 4.0 * kDeg * k);
+    turn.reference_poses.push_back(truth);
+    turn.scan_odometry.push_back(truth);
+    turn.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+  }
+  MappingOptions topt;
+  topt.keyframe_trans_m = 10.0;
+  const TrajectoryResult t = build_trajectory(turn, Matcher::PlIcp, topt);
+  for (std::size_t k = 1; k < turn.scans.size(); ++k) CHECK(t.reports[k].reference_scan == 3 * ((k - 1) / 3));
+}

@@ -31,6 +31,16 @@ struct MappingOptions {
   // fit well).
   double strong_match_residual_m = 0.02;
   double strong_match_inlier_fraction = 0.5;
+  // A scan starts a new keyframe (the reference the next scans are matched
+  // against) once the robot has moved this far or turned this much from the
+  // last one (or its match failed); 0 and 0: every scan is one (scan to
+  // previous scan). See trajectory_builder.cpp for the measurement.
+  double keyframe_trans_m = 0.7;
+  double keyframe_rot_deg = 10.0;
+  // A match against an older keyframe is rejected (the step goes on
+  // odometry) when the scans overlay (mapping/scan_score.hpp) this much
+  // better at its seed; negative: never.
+  double keyframe_seed_score_margin = 0.05;
 
   // `section` is the `mapping` section (ConfigReader::child("mapping")).
   static MappingOptions from_yaml(const ConfigReader& section);

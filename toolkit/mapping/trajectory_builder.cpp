@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <ctime>
+#include <optional>
+
+#include "mapping/scan_score.hpp"
 
 namespace tagalong::mapping {
 namespace {
@@ -88,35 +91,58 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
   if (n == 0) return res;
   if (log.scan_odometry.size() == n && finite(log.scan_odometry[0])) res.poses[0] = log.scan_odometry[0];
   if (matcher != Matcher::Odometry && n > 1) {
-    ScanPoints prev;
+    // Each scan is matched against the keyframe (the last scan that started
+    // one), not always the previous scan: a match's error (~3 mm, 0.03 deg on
+    // the simulated 10 Hz logs, about the same whatever the gap up to ~0.3 m)
+    // is then paid once per keyframe instead of once per scan. A new keyframe
+    // starts once the robot has moved opt.keyframe_trans_m or turned
+    // opt.keyframe_rot_deg from it, or when a match failed.
+    ScanPoints key;
+    std::optional<ScanScoreField> key_score;  // built on first use, once per keyframe
+    std::size_t key_k = 0;
+    bool key_trusted = true;  // every odometry step since the keyframe trusted
     res.reports.assign(n, PairReport());
     double ms = 0;
     long iters = 0;
     OdometryFusion fusion(opt.fusion);
+    // Against an older keyframe the seed's unseen direction (a corridor's
+    // length) is our own pose of k-1 plus one odometry step: better than the
+    // correlative score, which fades with the distance from the keyframe and
+    // prefers an aliased place nearer to it (paper_corridor-10 scan 304
+    // jumped back 0.52 m, its doors ~0.5 m apart). There the degenerate
+    // direction stays at the seed.
+    PlIcpOptions icp_older = opt.icp;
+    icp_older.degenerate_score_margin = -1;
     for (std::size_t k = 0; k < n; ++k) {
       const double t0 = thread_cpu_ms();
       const std::vector<Eigen::Vector2d> people = tracked_people ? tracked_people(k) : std::vector<Eigen::Vector2d>{};
       ScanPoints cur = people.empty() ? prepare_scan(log.scans[k], opt.points)
                                       : prepare_scan(without_people(log.scans[k], people, opt.grid.followed_person_radius_m),
                                                      opt.points);
+      bool new_key = k == 0;
       if (k > 0) {
         PairReport& rep = res.reports[k];
+        rep.reference_scan = key_k;
         // Without trusted odometry (a jump, none at all) the last step's
         // motion is a better guess than standing still (constant velocity):
         // it is also what a corridor's unseen direction is put back to.
-        const Pose2 seed = trusted[k] || k < 2 ? odo[k] : res.increments[k - 1];
+        const Pose2 step_seed = trusted[k] || k < 2 ? odo[k] : res.increments[k - 1];
+        key_trusted = key_trusted && trusted[k];
+        // Keyframe -> k: our estimate to k-1, then the step's seed. At a gap
+        // of one scan this is the step's seed itself.
+        const Pose2 seed = key_k + 1 == k ? step_seed : res.poses[key_k].between(res.poses[k - 1]) * step_seed;
         Pose2 u = seed;
         bool ok = false;
         Eigen::Matrix3d match_cov = Eigen::Matrix3d::Constant(NAN);
         const bool enough = int(cur.size()) >= opt.icp.min_correspondences &&
-                            int(prev.size()) >= opt.icp.min_correspondences;
+                            int(key.size()) >= opt.icp.min_correspondences;
         if (!enough) {
           rep.failure = "too few valid beams";
           ++res.warnings.bad_scans;
           note(res.messages, "scan " + std::to_string(k) + ": too few valid beams (" + std::to_string(cur.size()) +
                                  "), step on odometry");
         } else if (matcher == Matcher::PlIcp) {
-          const PlIcpResult r = match_plicp(prev, cur, seed, opt.icp);
+          const PlIcpResult r = match_plicp(key, cur, seed, key_k + 1 < k ? icp_older : opt.icp);
           iters += r.iterations;
           rep.degenerate = r.degenerate;
           rep.hypotheses = r.hypotheses_tried;
@@ -133,7 +159,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             note(res.messages, "scan " + std::to_string(k) + ": ICP failed (" + r.failure + "), step on odometry");
           }
         } else {
-          const PclIcpResult r = match_pcl_icp(prev, cur, seed, opt.pcl_icp);
+          const PclIcpResult r = match_pcl_icp(key, cur, seed, opt.pcl_icp);
           if (r.ok) {
             u = r.motion;
             ok = true;
@@ -149,15 +175,30 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
           const bool strong = matcher == Matcher::PlIcp && rep.residual_m <= opt.strong_match_residual_m &&
                               rep.inlier_fraction >= opt.strong_match_inlier_fraction;
           // Without trusted odometry there is nothing to bound the match by.
-          if (!finite(u) || (trusted[k] && (corr.translation().norm() > opt.max_correction_m ||
-                                            (!strong && std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg)))) {
+          if (!finite(u) || (key_trusted && (corr.translation().norm() > opt.max_correction_m ||
+                                             (!strong && std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg)))) {
             rep.failure = "correction beyond bounds";
             note(res.messages, "scan " + std::to_string(k) + ": match too far from odometry, step on odometry");
-            u = seed;
             ok = false;
           }
         }
-        if (ok && matcher == Matcher::PlIcp && trusted[k]) {
+        // Against an older keyframe the seed is our own matched pose of k-1
+        // plus one odometry step, itself good: a match that overlays the
+        // scans clearly worse than it has slid (a corridor's doors every
+        // metre: occlusion-5 scan 208 slid 0.18 m, score 0.60 against 0.79 at
+        // the seed). At a gap of one scan the seed is bare odometry and this
+        // is not asked (nor paid for).
+        if (ok && key_k + 1 < k && opt.keyframe_seed_score_margin >= 0) {
+          if (!key_score) key_score.emplace(key, opt.icp.score);
+          if (key_score->score(cur, seed) > key_score->score(cur, u) + opt.keyframe_seed_score_margin) {
+            rep.failure = "overlays worse than its seed";
+            note(res.messages, "scan " + std::to_string(k) + ": match overlays worse than its seed, step on odometry");
+            ok = false;
+          }
+        }
+        // The fitted noise model is per scan step: fusion only where the
+        // keyframe is the previous scan.
+        if (ok && matcher == Matcher::PlIcp && trusted[k] && key_k + 1 == k) {
           const double t1 = thread_cpu_ms();
           const FusedStep f = fusion.step(u, match_cov, odo[k]);
           u = f.motion;
@@ -166,15 +207,30 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         }
         if (!ok && enough) ++res.warnings.match_failed;
         rep.matched = ok;
-        res.increments[k] = u;
+        if (ok) {
+          res.poses[k] = res.poses[key_k] * u;
+          res.increments[k] = key_k + 1 == k ? u : res.poses[k - 1].between(res.poses[k]);
+        } else {
+          res.increments[k] = step_seed;
+          res.poses[k] = res.poses[k - 1] * step_seed;
+        }
+        const Pose2 from_key = res.poses[key_k].between(res.poses[k]);
+        new_key = !ok || from_key.translation().norm() >= opt.keyframe_trans_m ||
+                  std::abs(from_key.theta_rad) >= opt.keyframe_rot_deg * kDeg;
       }
-      prev = std::move(cur);
+      if (new_key) {
+        key_score.reset();
+        key = std::move(cur);
+        key_k = k;
+        key_trusted = true;
+      }
     }
     res.match_ms = ms;
     res.noise = fusion.model();
     res.fused = fusion.fused();
     res.fusion_gated = fusion.gated();
     res.iterations_mean = res.pairs ? double(iters) / double(res.pairs) : 0.0;
+    return res;
   }
   for (std::size_t k = 1; k < n; ++k) res.poses[k] = res.poses[k - 1] * res.increments[k];
   return res;

@@ -1,6 +1,7 @@
 #pragma once
 // The outward-way trajectory: dead reckoning corrected scan by scan by ICP
-// against the previous scan. Bad input (a scan with too few valid beams, no
+// against the last keyframe scan (MappingOptions::keyframe_*; the previous
+// scan on logs whose scans are already keyframes, like the Radish logs). Bad input (a scan with too few valid beams, no
 // overlap, an odometry jump, no odometry at all) is counted and warned, and
 // the builder carries on with odometry alone for that step.
 #include <functional>
@@ -25,8 +26,9 @@ struct TrajectoryWarnings {
   std::size_t total() const { return no_odometry + odometry_jumps + bad_scans + match_failed; }
 };
 
-// What the matcher said about one scan pair (k-1 -> k), for diagnosis.
+// What the matcher said about one scan pair (keyframe -> k), for diagnosis.
 struct PairReport {
+  std::size_t reference_scan = 0;  // the keyframe scan k was matched against (k-1 without keyframes)
   bool matched = false;     // the match was used (ok and within the correction bounds)
   bool degenerate = false;
   bool fused = false;       // fused with the odometry increment (mapping/odometry_fusion.hpp)
