@@ -201,6 +201,26 @@ void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) 
   }
 }
 
+// The finest level as the cycle sees it: Newton's Jacobian has a unit
+// diagonal and at most four off-diagonal entries a row, so a row is its four
+// neighbour unknowns (the row itself, with weight 0, where there is none) and
+// the entries in float. Why not the CSR level: half the bytes a row and no
+// indirection, on the level that is half of every cycle's work; float is
+// enough for a preconditioner (the Krylov product stays in double).
+struct FineRow {
+  int nb[4];
+  float w[4];
+};
+
+void gauss_seidel_fine(const std::vector<FineRow>& A, const std::vector<double>& b, std::vector<double>& x, bool forward) {
+  const int n = int(A.size());
+  for (int k = 0; k < n; ++k) {
+    const int i = forward ? k : n - 1 - k;
+    const FineRow& a = A[i];
+    x[i] = b[i] - (a.w[0] * x[a.nb[0]] + a.w[1] * x[a.nb[1]]) - (a.w[2] * x[a.nb[2]] + a.w[3] * x[a.nb[3]]);
+  }
+}
+
 }  // namespace
 
 // The solver state kept with a potential for warm re-solves.
@@ -213,8 +233,11 @@ struct MultigridCache : SolverCache {
   std::vector<std::array<int, 4>> nb_pos;   // per unknown: nnz position of that neighbour or -1
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
+  std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta, rhs, diag_shift;
+  std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
+  std::vector<int> expo;
   bool linear_mode = false;  // apply_a adds diag_shift (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
@@ -269,6 +292,12 @@ struct MultigridCache : SolverCache {
       L.ptr[k + 1] = int(L.col.size());
     }
     L.val.assign(L.col.size(), 0.0);
+    fine.resize(n);
+    for (int k = 0; k < n; ++k)
+      for (int q = 0; q < 4; ++q) {
+        fine[k].nb[q] = nb_pos[k][q] >= 0 ? L.col[nb_pos[k][q]] : k;
+        fine[k].w[q] = 0.0f;
+      }
     active.assign(n, 1);
     const double tb = thread_cpu_ms();
     // Coarsen until a dense LU is cheap (every unknown is connected to the
@@ -293,39 +322,112 @@ struct MultigridCache : SolverCache {
     rhs.assign(n, 0.0);
     diag_shift.assign(n, 0.0);
     for (auto* v : {&r_, &rhat_, &p_, &v_, &ph_, &s_, &sh_, &t_, &saved}) v->assign(n, 0.0);
-    if (trace_enabled())
-      std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f\n", tb - ta, tc - tb,
-                   thread_cpu_ms() - tc);
+    if (trace_enabled()) {
+      std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
+                   tc - tb, thread_cpu_ms() - tc);
+      for (const Level& lv : levels) std::fprintf(stderr, " %d (%zu)", lv.n, lv.col.size());
+      std::fprintf(stderr, "\n");
+    }
   }
 
   // F and the Jacobian's fine-level values at U; returns max |F| over active unknowns.
+  //
+  // Why psi is split into mantissa and binary exponent: a row needs the four
+  // ratios psi_n / psi_x = exp(U_x - U_n). Four exp calls per row were the
+  // largest single cost of a Newton step; with psi_c = mant_c 2^-expo_c
+  // (mant in (1/2, 1], one exp per cell) a ratio is mant_n / mant_x times a
+  // power of two from a table, whatever the size of U (a maze's 10^6 nats).
+  // Rows whose exponents differ by more than the table (only far from the
+  // solution: there neighbours differ by at most ln 4) take the exact path.
   double evaluate(const std::vector<double>& u) {
     Level& L = levels[0];
+    const int ncell = width * height;
+    mant.resize(ncell);
+    expo.resize(ncell);
     double worst = 0;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : worst) if (L.n > kParallelRows)
-    for (int k = 0; k < L.n; ++k) {
-      L.val[L.diag[k]] = 1.0;
-      if (!active[k]) {
-        for (int q = 0; q < 4; ++q)
-          if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = 0.0;
-        F[k] = 0;
+#pragma omp parallel num_threads(threads) if (L.n > kParallelRows)
+    {
+#pragma omp for schedule(static)
+      for (int c = 0; c < ncell; ++c) split_psi(u[c], mant[c], expo[c]);
+#pragma omp for schedule(static) reduction(max : worst)
+      for (int k = 0; k < L.n; ++k) worst = std::max(worst, evaluate_row(u, k));
+    }
+    return worst;
+  }
+
+  // psi = exp(-U) = mant 2^-expo, mant in (1/2, 1]; mant = 0 for U = +inf or
+  // beyond the exponent's range (those rows take the exact path).
+  static void split_psi(double u, double& m, int& e) {
+    // ln 2 in two parts (fdlibm's): k * kLn2Hi is exact for k < 2^21, so the
+    // remainder t is exact to rounding whatever the size of U.
+    constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+    constexpr double kInvLn2 = 1.44269504088896338700e+00;
+    if (!(u < 1.4e6)) {  // +inf, or so large that k * kLn2Hi might round
+      m = 0.0;
+      e = u < kInf ? kFarExpo : 0;
+      return;
+    }
+    const int k = int(u * kInvLn2);  // u >= 0
+    const double t = (u - k * kLn2Hi) - k * kLn2Lo;
+    m = std::exp(-t);
+    e = k;
+  }
+
+  double evaluate_row(const std::vector<double>& u, int k) {
+    Level& L = levels[0];
+    L.val[L.diag[k]] = 1.0;
+    if (!active[k]) {
+      for (int q = 0; q < 4; ++q) {
+        if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = 0.0;
+        fine[k].w[q] = 0.0f;
+      }
+      F[k] = 0;
+      return 0.0;
+    }
+    const int x = cell_of[k];
+    double e[4], s = 0;
+    bool exact = mant[x] == 0.0;
+    for (int q = 0; q < 4 && !exact; ++q) {
+      const int n = nb_cell[k][q];
+      if (n < 0 || (mant[n] == 0.0 && expo[n] == 0)) {
+        e[q] = 0.0;  // off the map or +inf
         continue;
       }
+      const int d = expo[x] - expo[n];
+      if (mant[n] == 0.0 || d > kPow2Span || d < -kPow2Span) exact = true;
+      else s += (e[q] = mant[n] * pow2_table()[d + kPow2Span]);
+    }
+    if (exact) {
       double un[4];
       double mu = kInf;
       for (int q = 0; q < 4; ++q) {
         un[q] = nb_cell[k][q] >= 0 ? u[nb_cell[k][q]] : kInf;
         mu = std::min(mu, un[q]);
       }
-      double e[4], s = 0;
+      s = 0;
       for (int q = 0; q < 4; ++q) s += (e[q] = un[q] < kInf ? std::exp(mu - un[q]) : 0.0);
-      F[k] = u[cell_of[k]] - (kLn4 + mu - std::log(s));
-      worst = std::max(worst, std::abs(F[k]));
-      const double inv = 1.0 / s;
-      for (int q = 0; q < 4; ++q)
-        if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = -e[q] * inv;
+      F[k] = u[x] - (kLn4 + mu - std::log(s));
+    } else {
+      F[k] = std::log(s / (4.0 * mant[x]));  // ln(sum psi_n / (4 psi_x))
     }
-    return worst;
+    const double inv = 1.0 / s;
+    for (int q = 0; q < 4; ++q) {
+      const double v = nb_pos[k][q] >= 0 ? -e[q] * inv : 0.0;
+      if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = v;
+      fine[k].w[q] = float(v);
+    }
+    return std::abs(F[k]);
+  }
+
+  static constexpr int kPow2Span = 60;
+  static constexpr int kFarExpo = 1 << 30;  // marks a finite U beyond split_psi's range
+  static const double* pow2_table() {
+    static const std::array<double, 2 * kPow2Span + 1> t = [] {
+      std::array<double, 2 * kPow2Span + 1> a{};
+      for (int d = -kPow2Span; d <= kPow2Span; ++d) a[d + kPow2Span] = std::ldexp(1.0, d);
+      return a;
+    }();
+    return t.data();
   }
 
   void galerkin() {
@@ -359,19 +461,32 @@ struct MultigridCache : SolverCache {
       return;
     }
     std::fill(L.x.begin(), L.x.end(), 0.0);
-    gauss_seidel(L, true);
-    spmv(L, L.x, L.r);
     Level& C = levels[l + 1];
     std::fill(C.b.begin(), C.b.end(), 0.0);
-    for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - L.r[i];
+    if (l == 0) {
+      gauss_seidel_fine(fine, L.b, L.x, true);
+      for (int i = 0; i < L.n; ++i) {  // restrict b - A x
+        const FineRow& a = fine[i];
+        C.b[L.agg[i]] += L.b[i] - L.x[i] - (a.w[0] * L.x[a.nb[0]] + a.w[1] * L.x[a.nb[1]]) -
+                         (a.w[2] * L.x[a.nb[2]] + a.w[3] * L.x[a.nb[3]]);
+      }
+    } else {
+      gauss_seidel(L, true);
+      spmv(L, L.x, L.r);
+      for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - L.r[i];
+    }
     if (l + 2 < levels.size()) kcycle(l + 1);
     else vcycle(l + 1);  // the coarsest level: an exact solve
     for (int i = 0; i < L.n; ++i) L.x[i] += C.x[L.agg[i]];
-    gauss_seidel(L, false);
+    if (l == 0) gauss_seidel_fine(fine, L.b, L.x, false);
+    else gauss_seidel(L, false);
   }
 
   // K-cycle on level c (Notay and Vassilevski): two coarse cycles
-  // accelerated by a minimal-residual (GCR) combination, on C.b into C.x.
+  // accelerated by a minimal-residual (GCR) combination, on C.b into C.x;
+  // the second only where the first reduced the residual by less than
+  // kKcycleSecond (their t = 0.25).
+  static constexpr double kKcycleSecond = 0.25;
   void kcycle(std::size_t c) {
     Level& C = levels[c];
     std::vector<double>& b0 = C.b0;
@@ -381,7 +496,15 @@ struct MultigridCache : SolverCache {
     spmv(C, C.y, C.w1);  // w1 = A v1
     const double w11 = dot(C.w1, C.w1);
     if (!(w11 > 0)) return;
-    const double a1 = dot(C.w1, b0) / w11;
+    const double w1b = dot(C.w1, b0), a1 = w1b / w11;
+    // Notay's test: the second cycle only if the first left more than
+    // kKcycleSecond of the residual (|r1|^2 = |b0|^2 - a1 (w1 . b0)).
+    const double bb = dot(b0, b0);
+    if (bb - a1 * w1b <= kKcycleSecond * kKcycleSecond * bb) {
+      for (int i = 0; i < C.n; ++i) C.x[i] = a1 * C.y[i];
+      C.b = b0;
+      return;
+    }
     for (int i = 0; i < C.n; ++i) C.b[i] = b0[i] - a1 * C.w1[i];  // r1
     {
       vcycle(c);
