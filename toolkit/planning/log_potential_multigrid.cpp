@@ -257,6 +257,7 @@ struct MultigridCache : SolverCache {
     goal = goal_cell;
     index.assign(std::size_t(width) * height, -1);
     cell_of.clear();
+    cell_of.reserve(order.size());
     for (int c : order)
       if (std::size_t(c) != goal) {
         index[c] = int(cell_of.size());
@@ -267,6 +268,7 @@ struct MultigridCache : SolverCache {
     Level& L = levels[0];
     L.n = n;
     L.col.clear();
+    L.col.reserve(5 * std::size_t(n));  // a row is the diagonal and at most four neighbours
     L.ptr.assign(n + 1, 0);
     L.diag.resize(n);
     nb_cell.resize(n);
@@ -519,10 +521,13 @@ struct MultigridCache : SolverCache {
     C.b = b0;
   }
 
-  void precondition(const std::vector<double>& in, std::vector<double>& out) {
-    levels[0].b = in;
+  // out = M^-1 in. The vectors are swapped in and out of level 0, not copied
+  // (vcycle(0) reads b without writing it and overwrites all of x).
+  void precondition(std::vector<double>& in, std::vector<double>& out) {
+    std::swap(levels[0].b, in);
     vcycle(0);
-    out = levels[0].x;
+    std::swap(levels[0].b, in);
+    std::swap(levels[0].x, out);
   }
 
   // The linear form of the equation at the current U0 (after evaluate(U0)):
@@ -825,6 +830,9 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
   // bucket -> first entry; entry -> next entry, cell
   std::vector<int>&head = mg->bucket_head, &next = mg->bucket_next, &item = mg->bucket_item;
   head.clear(), next.clear(), item.clear();
+  // A cell is pushed once per newly valued neighbour, at most four times;
+  // reserving (untouched memory costs nothing) saves the regrowth copies.
+  next.reserve(4 * pot.u.size()), item.reserve(4 * pot.u.size()), order.reserve(pot.u.size());
   auto push = [&](double t, int c, std::size_t cur) {
     const std::size_t b = std::max(cur, std::size_t(t / kBucketWidth));
     if (b >= head.size()) head.resize(b + 1 + head.size() / 2, -1);
