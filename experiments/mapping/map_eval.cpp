@@ -81,6 +81,10 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
     e.name = mapping::matcher_name(m);
     e.rpe1 = relative_pose_error(t.poses, log.reference_poses, 1);
     e.rpe10 = relative_pose_error(t.poses, log.reference_poses, 10);
+    // Dead reckoning (first) gives the clean jitter; the matchers' own error
+    // sd is taken with it (see trajectory_eval.hpp).
+    e.jitter = reference_rotation_jitter(t.poses, log.reference_poses,
+                                         !out.methods.empty() && out.methods.front().name == "odometry" ? out.methods.front().jitter.sigma_deg : -1.0);
     e.ate_m = absolute_trajectory_error(t.poses, log.reference_poses);
     e.ms_per_pair = t.ms_per_pair();
     e.iterations_mean = t.iterations_mean;

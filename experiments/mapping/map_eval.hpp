@@ -13,6 +13,7 @@ namespace tagalong::eval {
 struct MethodEval {
   std::string name;
   RpeStats rpe1, rpe10;
+  ReferenceJitter jitter;  // the reference's heading jitter seen through this method's RPE1 errors
   double ate_m = 0;
   double ms_per_pair = 0;
   double iterations_mean = 0;

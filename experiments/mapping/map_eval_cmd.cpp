@@ -78,6 +78,8 @@ int run_map_eval(const MapEvalOptions& o) {
                                {"rpe10_rot_deg", m.rpe10.rot_mean_deg},
                                {"ate_m", m.ate_m},
                                {"gross_fraction", m.rpe1.gross_fraction},
+                               {"reference_jitter_deg", m.jitter.sigma_deg},
+                               {"own_rot_sd_deg", m.jitter.own_sd_deg},
                                {"ms_per_pair", m.ms_per_pair}});
       if (!o.json)
         std::printf("%-9s | %12.4f / %-12.4f | %12.3f / %-12.3f | %7.3f | %6.3f | %8.2f | %7.3f  %zu (degenerate %zu)"
@@ -85,6 +87,19 @@ int run_map_eval(const MapEvalOptions& o) {
                     m.name.c_str(), m.rpe1.trans_mean_m, m.rpe1.trans_rms_m, m.rpe1.rot_mean_deg,
                     m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
                     m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg, m.iterations_mean);
+    }
+    if (!o.json && !le.methods.empty()) {
+      // Whether "rotation <= 1/3 of dead reckoning" can be told on this log:
+      // the reference's own jitter puts a floor under every method's RPE1.
+      std::printf("reference heading jitter (lag-1 covariance of RPE1 rotation errors):");
+      for (const auto& m : le.methods) std::printf(" %s %.3f deg", m.name.c_str(), m.jitter.sigma_deg);
+      const double floor = le.methods[0].jitter.floor_mean_deg;
+      std::printf("; a perfect matcher's RPE1 rot mean would be %.3f deg (from odometry's), odometry / 3 = %.3f deg%s; "
+                  "own rotation error sd without odometry's jitter:",
+                  floor, le.methods[0].rpe1.rot_mean_deg / 3.0,
+                  floor >= le.methods[0].rpe1.rot_mean_deg / 3.0 ? " (below the floor: not measurable)" : "");
+      for (const auto& m : le.methods) std::printf(" %s %.3f", m.name.c_str(), m.jitter.own_sd_deg);
+      std::printf(" deg\n");
     }
     if (le.methods.size() > 1 && le.methods[1].noise.fitted) {
       const auto& m = le.methods[1];

@@ -35,6 +35,37 @@ RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Po
   return s;
 }
 
+ReferenceJitter reference_rotation_jitter(const std::vector<Pose2>& est, const std::vector<Pose2>& ref,
+                                          double known_sigma_deg) {
+  ReferenceJitter j;
+  const std::size_t n = std::min(est.size(), ref.size());
+  const double gross = kGrossRotDeg * M_PI / 180.0;
+  std::vector<double> d(n, NAN);  // d[i]: rotation error of pair (i-1, i)
+  for (std::size_t i = 1; i < n; ++i) {
+    const double e = wrap_angle(est[i - 1].between(est[i]).theta_rad - ref[i - 1].between(ref[i]).theta_rad);
+    if (std::isfinite(e) && std::abs(e) <= gross) d[i] = e;
+  }
+  double s = 0, s2 = 0;
+  std::size_t m = 0;
+  for (const double e : d)
+    if (std::isfinite(e)) s += e, s2 += e * e, ++m;
+  if (m < 3) return j;
+  const double mu = s / double(m), var = s2 / double(m) - mu * mu;
+  double c1 = 0;
+  std::size_t m1 = 0;
+  for (std::size_t i = 2; i < n; ++i)
+    if (std::isfinite(d[i]) && std::isfinite(d[i - 1])) c1 += (d[i] - mu) * (d[i - 1] - mu), ++m1;
+  if (m1 == 0) return j;
+  c1 /= double(m1);
+  const double sigma2 = std::max(0.0, -c1);
+  j.pairs = m;
+  j.sigma_deg = std::sqrt(sigma2) * 180.0 / M_PI;
+  const double s_own2 = known_sigma_deg >= 0 ? std::pow(known_sigma_deg * M_PI / 180.0, 2) : sigma2;
+  j.own_sd_deg = std::sqrt(std::max(0.0, var - 2.0 * s_own2)) * 180.0 / M_PI;
+  j.floor_mean_deg = 2.0 * j.sigma_deg / std::sqrt(M_PI);
+  return j;
+}
+
 namespace {
 bool positions(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, Eigen::Matrix2Xd& a, Eigen::Matrix2Xd& b) {
   const std::size_t n = std::min(est.size(), ref.size());

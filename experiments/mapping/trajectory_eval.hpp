@@ -25,6 +25,26 @@ constexpr double kGrossTransM = 0.2, kGrossRotDeg = 5.0;
 RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Pose2>& ref, std::size_t delta,
                              double gross_trans_m = kGrossTransM, double gross_rot_deg = kGrossRotDeg,
                              const std::vector<std::uint8_t>* skip = nullptr);
+// How much of RPE1's rotation error is the reference's own jitter. If the
+// reference's heading at scan k is off by n_k (independent, sd sigma) and the
+// estimate's relative rotations by m_k (independent of n, uncorrelated from
+// pair to pair), the consecutive-pair error d_k = m_k - (n_k - n_{k-1}) has
+// lag-1 covariance -sigma^2 and variance var(m) + 2 sigma^2: both are
+// recovered from the error series alone. Pairs beyond kGrossRotDeg are left
+// out (they would dominate the moments). A matcher's errors are not
+// uncorrelated (each scan's own noise enters two consecutive matches, with
+// opposite signs), which adds to the lag-1 covariance: dead reckoning's
+// series gives the clean sigma, and `known_sigma_deg` >= 0 takes it for
+// own_sd_deg of another method.
+struct ReferenceJitter {
+  std::size_t pairs = 0;
+  double sigma_deg = 0;       // the reference's per-pose heading jitter, sqrt(max(0, -lag-1 covariance))
+  double own_sd_deg = 0;      // the estimate's own rotation error sd, sqrt(max(0, var(d) - 2 sigma^2))
+  double floor_mean_deg = 0;  // RPE1 rotation mean of a perfect estimate: E|n_k - n_{k-1}| = 2 sigma / sqrt(pi)
+};
+ReferenceJitter reference_rotation_jitter(const std::vector<Pose2>& est, const std::vector<Pose2>& ref,
+                                          double known_sigma_deg = -1);
+
 // The rigid motion T (Umeyama, no scale) that best maps est's positions
 // onto ref's: T * est_i ~ ref_i; identity for fewer than 2 poses.
 Pose2 rigid_alignment(const std::vector<Pose2>& est, const std::vector<Pose2>& ref);
