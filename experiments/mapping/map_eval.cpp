@@ -81,10 +81,7 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
     e.name = mapping::matcher_name(m);
     e.rpe1 = relative_pose_error(t.poses, log.reference_poses, 1);
     e.rpe10 = relative_pose_error(t.poses, log.reference_poses, 10);
-    // Dead reckoning (first) gives the clean jitter; the matchers' own error
-    // sd is taken with it (see trajectory_eval.hpp).
-    e.jitter = reference_rotation_jitter(t.poses, log.reference_poses,
-                                         !out.methods.empty() && out.methods.front().name == "odometry" ? out.methods.front().jitter.sigma_deg : -1.0);
+    e.jitter = reference_rotation_jitter(t.poses, log.reference_poses);
     e.ate_m = absolute_trajectory_error(t.poses, log.reference_poses);
     e.ms_per_pair = t.ms_per_pair();
     e.iterations_mean = t.iterations_mean;
@@ -96,6 +93,17 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
     e.fusion_gated = t.fusion_gated;
     out.methods.push_back(e);
   }
+  // The reference's jitter is read off our ICP's series (scan to scan, its
+  // errors nearly independent from pair to pair); the other matchers' own
+  // sd is taken with it. Dead reckoning's series cannot tell it on the
+  // Radish logs: their odometry increment is taken relative to the
+  // reference pose of scan k (shared/data README), so its error holds the
+  // jitter of one pose, not the difference of two.
+  for (const auto& m : out.methods)
+    if (m.name == "icp")
+      for (auto& o : out.methods)
+        if (o.name != "icp" && o.name != "odometry")
+          o.jitter = reference_rotation_jitter(o.poses, log.reference_poses, m.jitter.sigma_deg);
   find_reference_suspects(log, opt, out);
   return out;
 }

@@ -88,17 +88,16 @@ int run_map_eval(const MapEvalOptions& o) {
                     m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
                     m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg, m.iterations_mean);
     }
-    if (!o.json && !le.methods.empty()) {
+    if (!o.json && le.methods.size() > 1) {
       // Whether "rotation <= 1/3 of dead reckoning" can be told on this log:
       // the reference's own jitter puts a floor under every method's RPE1.
-      std::printf("reference heading jitter (lag-1 covariance of RPE1 rotation errors):");
-      for (const auto& m : le.methods) std::printf(" %s %.3f deg", m.name.c_str(), m.jitter.sigma_deg);
-      const double floor = le.methods[0].jitter.floor_mean_deg;
-      std::printf("; a perfect matcher's RPE1 rot mean would be %.3f deg (from odometry's), odometry / 3 = %.3f deg%s; "
-                  "own rotation error sd without odometry's jitter:",
-                  floor, le.methods[0].rpe1.rot_mean_deg / 3.0,
-                  floor >= le.methods[0].rpe1.rot_mean_deg / 3.0 ? " (below the floor: not measurable)" : "");
-      for (const auto& m : le.methods) std::printf(" %s %.3f", m.name.c_str(), m.jitter.own_sd_deg);
+      const auto& j = le.methods[1].jitter;
+      const double third = le.methods[0].rpe1.rot_mean_deg / 3.0;
+      std::printf("reference heading jitter (lag-1 covariance of our ICP's RPE1 rotation errors) %.3f deg: a perfect "
+                  "matcher's RPE1 rot mean would be %.3f deg, odometry / 3 = %.3f deg%s; own rotation error sd without it:",
+                  j.sigma_deg, j.floor_mean_deg, third, j.floor_mean_deg >= third ? " (below the floor: not measurable)" : "");
+      for (std::size_t i = 1; i < le.methods.size(); ++i)
+        std::printf(" %s %.3f", le.methods[i].name.c_str(), le.methods[i].jitter.own_sd_deg);
       std::printf(" deg\n");
     }
     if (le.methods.size() > 1 && le.methods[1].noise.fitted) {

@@ -33,9 +33,10 @@ RpeStats relative_pose_error(const std::vector<Pose2>& est, const std::vector<Po
 // recovered from the error series alone. Pairs beyond kGrossRotDeg are left
 // out (they would dominate the moments). A matcher's errors are not
 // uncorrelated (each scan's own noise enters two consecutive matches, with
-// opposite signs), which adds to the lag-1 covariance: dead reckoning's
-// series gives the clean sigma, and `known_sigma_deg` >= 0 takes it for
-// own_sd_deg of another method.
+// opposite signs), which adds to the lag-1 covariance, and a bias that
+// persists over pairs subtracts from it: sigma is as good as that holds.
+// `known_sigma_deg` >= 0 takes a sigma found on another method's series for
+// own_sd_deg.
 struct ReferenceJitter {
   std::size_t pairs = 0;
   double sigma_deg = 0;       // the reference's per-pose heading jitter, sqrt(max(0, -lag-1 covariance))
