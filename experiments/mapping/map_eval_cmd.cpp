@@ -78,6 +78,8 @@ int run_map_eval(const MapEvalOptions& o) {
                                {"rpe10_rot_deg", m.rpe10.rot_mean_deg},
                                {"ate_m", m.ate_m},
                                {"gross_fraction", m.rpe1.gross_fraction},
+                               {"reference_jitter_deg", m.jitter.sigma_deg},
+                               {"own_rot_sd_deg", m.jitter.own_sd_deg},
                                {"ms_per_pair", m.ms_per_pair}});
       if (!o.json)
         std::printf("%-9s | %12.4f / %-12.4f | %12.3f / %-12.3f | %7.3f | %6.3f | %8.2f | %7.3f  %zu (degenerate %zu)"
@@ -85,6 +87,18 @@ int run_map_eval(const MapEvalOptions& o) {
                     m.name.c_str(), m.rpe1.trans_mean_m, m.rpe1.trans_rms_m, m.rpe1.rot_mean_deg,
                     m.rpe1.rot_rms_deg, m.rpe10.trans_mean_m, m.ate_m, 100.0 * m.rpe1.gross_fraction,
                     m.ms_per_pair, m.warnings.total(), m.warnings.degenerate, m.rpe10.rot_mean_deg, m.iterations_mean);
+    }
+    if (!o.json && le.methods.size() > 1) {
+      // Whether "rotation <= 1/3 of dead reckoning" can be told on this log:
+      // the reference's own jitter puts a floor under every method's RPE1.
+      const auto& j = le.methods[1].jitter;
+      const double third = le.methods[0].rpe1.rot_mean_deg / 3.0;
+      std::printf("reference heading jitter (lag-1 covariance of our ICP's RPE1 rotation errors) %.3f deg: a perfect "
+                  "matcher's RPE1 rot mean would be %.3f deg, odometry / 3 = %.3f deg%s; own rotation error sd without it:",
+                  j.sigma_deg, j.floor_mean_deg, third, j.floor_mean_deg >= third ? " (below the floor: not measurable)" : "");
+      for (std::size_t i = 1; i < le.methods.size(); ++i)
+        std::printf(" %s %.3f", le.methods[i].name.c_str(), le.methods[i].jitter.own_sd_deg);
+      std::printf(" deg\n");
     }
     if (le.methods.size() > 1 && le.methods[1].noise.fitted) {
       const auto& m = le.methods[1];
