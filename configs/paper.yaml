@@ -148,6 +148,8 @@ mapping:
   max_correction_deg: 30.0
   strong_match_residual_m: 0.02      # ...but a larger rotation is kept when ICP fits this well
   strong_match_inlier_fraction: 0.5  # (odometry can miss a turn: seattle scan 27 lost 80 deg)
+  weak_overlay_score: 0.25          # a match (not strong) turning odometry by more than...
+  weak_overlay_max_correction_deg: 10.0  # ...this needs the scans to overlay this well (fhw gross 1.03 -> 0.82 %; 0.3 / 5 deg: csail 2.22 -> 2.72, edmonton 0 -> 1.47)
   keyframe_trans_m: 0.7       # scans are matched to the last keyframe, a new one after this much motion...
   keyframe_rot_deg: 10.0      # ...or turn. Simulated suite (14 logs), walls within a cell on our ICP map >= 98 %:
                               # every scan 6 of 14, 0.3 m 5, 0.5 m 10, 0.7 m 12, 1.0 m 12, 1.5 m 8 (slides); Radish keyframes are farther apart

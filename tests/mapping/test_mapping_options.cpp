@@ -62,6 +62,8 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.keyframe_trans_m == d.keyframe_trans_m);
   CHECK(o.keyframe_rot_deg == d.keyframe_rot_deg);
   CHECK(o.keyframe_seed_score_margin == d.keyframe_seed_score_margin);
+  CHECK(o.weak_overlay_score == d.weak_overlay_score);
+  CHECK(o.weak_overlay_max_correction_deg == d.weak_overlay_max_correction_deg);
 
   const ConfigReader bad(YAML::Load("{grid: {resolutoin_m: 0.1}}"), "x.yaml", "mapping");
   CHECK_THROWS_AS(MappingOptions::from_yaml(bad), InputError);

@@ -126,3 +126,23 @@ TEST_CASE("Scans are matched against the last keyframe, a new one after keyframe
   const TrajectoryResult t = build_trajectory(turn, Matcher::PlIcp, topt);
   for (std::size_t k = 1; k < turn.scans.size(); ++k) CHECK(t.reports[k].reference_scan == 3 * ((k - 1) / 3));
 }
+
+TEST_CASE("A turn of the odometry on a weak overlay is refused: the step stays on odometry") {
+  const Log log = made_log(8, 13);  // odometry off by 0.5 deg + 10 % per step in heading
+  MappingOptions opt;
+  opt.strong_match_residual_m = 0;         // no match counts as strong
+  opt.weak_overlay_max_correction_deg = 0; // every turn of the odometry asks for the overlay...
+  opt.weak_overlay_score = 1.01;           // ...which can never reach this (scores are <= 1)
+  const TrajectoryResult r = build_trajectory(log, Matcher::PlIcp, opt);
+  const TrajectoryResult odo = build_trajectory(log, Matcher::Odometry, opt);
+  for (std::size_t k = 1; k < log.scans.size(); ++k) {
+    CHECK_FALSE(r.reports[k].matched);
+    CHECK(r.reports[k].failure == "large turn on a weak overlay");
+    CHECK(r.poses[k].x_m == doctest::Approx(odo.poses[k].x_m));
+    CHECK(r.poses[k].theta_rad == doctest::Approx(odo.poses[k].theta_rad));
+  }
+  CHECK(r.warnings.match_failed == log.scans.size() - 1);
+  opt.weak_overlay_score = 0;  // off: ICP corrects the heading
+  const TrajectoryResult on = build_trajectory(log, Matcher::PlIcp, opt);
+  for (std::size_t k = 1; k < log.scans.size(); ++k) CHECK(on.reports[k].matched);
+}

@@ -31,6 +31,11 @@ struct MappingOptions {
   // fit well).
   double strong_match_residual_m = 0.02;
   double strong_match_inlier_fraction = 0.5;
+  // A match (not strong) turning trusted odometry by more than
+  // weak_overlay_max_correction_deg is rejected when the scans overlay
+  // (mapping/scan_score.hpp) below weak_overlay_score there; 0: never.
+  double weak_overlay_score = 0.25;
+  double weak_overlay_max_correction_deg = 10.0;
   // A scan starts a new keyframe (the reference the next scans are matched
   // against) once the robot has moved this far or turned this much from the
   // last one (or its match failed); 0 and 0: every scan is one (scan to

@@ -180,6 +180,17 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             rep.failure = "correction beyond bounds";
             note(res.messages, "scan " + std::to_string(k) + ": match too far from odometry, step on odometry");
             ok = false;
+          } else if (key_trusted && !strong && opt.weak_overlay_score > 0 &&
+                     std::abs(corr.theta_rad) > opt.weak_overlay_max_correction_deg * kDeg) {
+            // Turning trusted odometry by this much takes scans that overlay
+            // (fhw scan 59: a 63 deg turn, the match 21 deg off the odometry
+            // that had it right, at a score of 0.24).
+            if (!key_score) key_score.emplace(key, opt.icp.score);
+            if (key_score->score(cur, u) < opt.weak_overlay_score) {
+              rep.failure = "large turn on a weak overlay";
+              note(res.messages, "scan " + std::to_string(k) + ": large turn on a weak overlay, step on odometry");
+              ok = false;
+            }
           }
         }
         // Against an older keyframe the seed is our own matched pose of k-1
