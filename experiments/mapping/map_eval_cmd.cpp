@@ -43,7 +43,7 @@ int run_map_eval(const MapEvalOptions& o) {
       io::LogReadOptions ro;
       ro.max_scans = o.max_scans;
       const Log log = io::read_log(path, ro);
-      std::cerr << "[map-eval] " << log.info.name << ": " << log.scans.size() << " scans\n";
+      std::cerr << "[map-eval] " << path << ": " << log.scans.size() << " scans\n";
       le = eval::evaluate_log(log, opt, matchers);
       // Simulated logs know which beam hit which person: the moving-object
       // figure, at the true poses (the removal alone) and on our ICP's map.
