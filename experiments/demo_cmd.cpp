@@ -44,7 +44,12 @@ int run_demo(const DemoOptions& o) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), st.name) == o.only.end()) continue;
     std::cerr << "[demo] " << st.name << "...\n";
     const auto t0 = std::chrono::steady_clock::now();
+    // A stage that sets the report's number format (precision, fixed) must
+    // not change how the next stage's numbers print.
+    std::ios saved(nullptr);
+    saved.copyfmt(body);
     st.run(ctx);
+    body.copyfmt(saved);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     summary << "| " << st.name << " | " << s << " s |\n";
   }
