@@ -121,6 +121,14 @@ tracking:
   # 0.04: 0.847/0.735/0.683, 0.07: 0.887/0.811/0.701, 0.1: 0.930/0.881/0.718, 0.13: 0.931/0.896/0.638;
   # 0.1 (best on other people, within 0.001 of the best truth box). Table 1 H 0.378 -> 0.751.
   hog_box_raise: 0.1
+  # H counts at a point only where this share of the person's HOG window (hog_window of the unclipped
+  # person box) is inside the image; elsewhere H is no evidence either way (left out of Eq. 10-16, reads 0 in
+  # Eq. 17), not the lowest value as outside the camera. 0 = H wherever the region counts. Session 6, the
+  # 14-log suites (tagalong track --all-points dumps): the target's median H by that share: 0.5-0.6 -1.02,
+  # 0.6-0.7 -0.84, 0.7-0.8 +0.86 (seed 1; seed 2 -2.32 / -0.11 / +0.13): below 0.7 (a target nearer than
+  # ~1.5 m, head out of view) the classifier reads no person. Table 1 L+H+C seed 1 / seed 2 (C 0.892 / 0.930):
+  # 0: 0.886 / 0.894; 0.65: 0.910 / 0.919; 0.7: 0.915 / 0.928; 0.75: 0.903 / 0.934; 0.8: 0.837 / 0.838.
+  hog_min_visible: 0.7
   hog_path: fast        # H: box area-averaged to the window, only the model's blocks (fast | resize | pyramid)
   lost_support_min: 0.05  # lost when the best particle weight exp(-D^2/2s^2) V stays below this ...
   lost_frames: 3          # ... for this many frames (our choice)

@@ -62,7 +62,7 @@ int run_track(const TrackCmd& c) {
   if (!frames || !points) throw RuntimeError("cannot write into " + c.out);
   frames << "frame,stamp_s,est_x_m,est_y_m,lost,reacquired,support,points,truth_x_m,truth_y_m,error_m,other_in_view,"
             "best_on_target,swapped\n";
-  points << "frame,beam,angle_deg,x_m,y_m,L,H,C,V_L,V_H,V_C,V\n";
+  points << "frame,beam,angle_deg,x_m,y_m,L,H,C,V_L,V_H,V_C,V,H_visible\n";
   std::vector<std::string> written;
   auto cb = [&](const LaserScan& scan, const tracking::FrameResult& fr, const track::FrameRecord& r,
                 const tracking::Tracker& tr) {
@@ -74,7 +74,7 @@ int run_track(const TrackCmd& c) {
     for (const auto& p : fr.points)
       points << i << ',' << p.beam << ',' << num(-p.angle_rad * 180 / M_PI) << ',' << num(p.xy_m.x()) << ','
              << num(p.xy_m.y()) << ',' << num(p.L) << ',' << num(p.H) << ',' << num(p.C) << ',' << num(p.VL) << ','
-             << num(p.VH) << ',' << num(p.VC) << ',' << num(p.V) << '\n';
+             << num(p.VH) << ',' << num(p.VC) << ',' << num(p.V) << ',' << num(p.H_visible) << '\n';
     if (std::find(figs.begin(), figs.end(), i) == figs.end()) return;
     std::optional<double> tdeg;
     std::optional<Eigen::Vector2d> truth;

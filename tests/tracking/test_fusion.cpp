@@ -211,3 +211,40 @@ TEST_CASE("Rank scale: normal scores, ties at their average rank; a long tail no
   CHECK_THROWS_AS(parse_fusion_scale("logit"), InputError);
   CHECK(parse_fusion_scale("ranks") == FusionScale::kRanks);
 }
+
+TEST_CASE("A cue without evidence at a point is left out of Eq. 10-16 and reads 0, not the lowest value") {
+  // Points 0-3 apart: L = (2,0,2,0) -> VL = (1,-1,1,-1). H = (1,-1) at points
+  // 0-1; at points 2-3 H has no evidence: H's mean and deviation over points
+  // 0-1 are 0 and 1, VH = (1,-1,0,0); the covariance over points 0-1 only is
+  // [[1,1],[1,1]]: lambda 2, coefficients (1,1)/sqrt 2, V = (VL + VH)/sqrt 2
+  // + 2 sqrt 2.
+  const std::vector<std::array<double, 3>> raw = {{2, 1, 0}, {0, -1, 0}, {2, NAN, 0}, {0, NAN, 0}};
+  std::vector<std::array<bool, 3>> ne(4, {false, false, false});
+  ne[2][kH] = ne[3][kH] = true;
+  const auto r = fuse(spaced(4), raw, CueSet::parse("L+H"), 0.05, FusionAxis::kAgreement, FusionStats::kAll,
+                      FusionScale::kMoments, ne);
+  CHECK(r.stat_points == 2);
+  CHECK(r.lambda == doctest::Approx(2.0));
+  CHECK(r.coeff[0] == doctest::Approx(1 / std::sqrt(2.0)));
+  CHECK(r.coeff[1] == doctest::Approx(1 / std::sqrt(2.0)));
+  const double VH[] = {1, -1, 0, 0};
+  for (int i = 0; i < 4; ++i) CHECK(r.VH[std::size_t(i)] == doctest::Approx(VH[i]));
+  CHECK(r.V[2] == doctest::Approx(1 / std::sqrt(2.0) + 2 * std::sqrt(2.0)));
+  CHECK(r.V[3] == doctest::Approx(-1 / std::sqrt(2.0) + 2 * std::sqrt(2.0)));
+  // As NaN (unavailable: the lowest H, -1) instead, point 2 reads H = -1.
+  const auto low = fuse(spaced(4), raw, CueSet::parse("L+H"), 0.05);
+  CHECK(low.VH[2] == doctest::Approx(low.VH[1]));
+  CHECK(low.VH[2] < 0);
+  // Eq. 10-12 over the neighbours with evidence: a point without evidence
+  // 2 cm from point 0 takes point 0's H (1, so VH = 1), point 0 keeps its own.
+  std::vector<Eigen::Vector2d> xy = spaced(4);
+  xy.emplace_back(0.02, 0.0);
+  auto raw5 = raw;
+  raw5.push_back({2, NAN, 0});
+  ne.push_back({false, true, false});
+  const auto n5 = fuse(xy, raw5, CueSet::parse("L+H"), 0.05, FusionAxis::kAgreement, FusionStats::kAll,
+                       FusionScale::kMoments, ne);
+  CHECK(n5.VH[4] == doctest::Approx(n5.VH[0]));
+  CHECK(n5.VH[0] > 0);
+  CHECK(n5.VH[2] == 0.0);
+}

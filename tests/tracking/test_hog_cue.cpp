@@ -43,6 +43,40 @@ TEST_CASE("Local centroids put a leg point between the legs and leave a wall poi
   CHECK(leg[0].y() == doctest::Approx(-0.15));
 }
 
+TEST_CASE("Visible share of a box: the part inside the image over its area") {
+  const cv::Size img(640, 480);
+  CHECK(visible_share(cv::Rect(10, 10, 100, 100), img) == 1.0);
+  CHECK(visible_share(cv::Rect(-50, 0, 100, 100), img) == 0.5);      // left half out
+  CHECK(visible_share(cv::Rect(0, -75, 100, 100), img) == 0.25);     // top three quarters out
+  CHECK(visible_share(cv::Rect(600, 440, 100, 100), img) == 0.16);   // 40 x 40 of 100 x 100 in
+  CHECK(visible_share(cv::Rect(700, 0, 10, 10), img) == 0.0);
+  CHECK(visible_share(cv::Rect(0, 0, 0, 0), img) == 0.0);
+}
+
+TEST_CASE("Person box: whole at a distance, cut by the frame near the robot; the region is its visible part") {
+  const CameraModel cam;  // default intrinsics and mounting
+  const cv::Size img(cam.intrinsics().width_px, cam.intrinsics().height_px);
+  PersonRegionOptions o;
+  // 6 m ahead: the whole person is in view, region == box.
+  const auto far_box = person_box(cam, {6.0, 0.0}, o);
+  REQUIRE(far_box);
+  CHECK(visible_share(*far_box, img) == 1.0);
+  CHECK(person_region(cam, {6.0, 0.0}, o) == far_box);
+  // 1 m ahead the 1.7 m person is taller than the image shows: the box
+  // leaves it, the region is the box clipped to the image.
+  const auto near_box = person_box(cam, {1.0, 0.0}, o);
+  REQUIRE(near_box);
+  const double share = visible_share(*near_box, img);
+  CHECK(share < 1.0);
+  o.min_visible = 0.0;
+  const auto near_region = person_region(cam, {1.0, 0.0}, o);
+  REQUIRE(near_region);
+  CHECK(*near_region == (*near_box & cv::Rect(0, 0, img.width, img.height)));
+  // min_visible above that share: no region.
+  o.min_visible = share + 0.01;
+  CHECK(!person_region(cam, {1.0, 0.0}, o));
+}
+
 TEST_CASE("HOG window: scaled about the box centre, at the window aspect, raised by a share of its height") {
   // 96x240 box at (100, 120): centre (148, 240). Scale 1.3 -> h = 312, w = 156
   // (aspect 0.5) -> x = 148 - 78 = 70, y = 240 - 156 = 84.

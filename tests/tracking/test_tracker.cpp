@@ -105,6 +105,7 @@ TEST_CASE("Tracker options: paper.yaml equals the defaults, bad keys are refused
   CHECK(o.fusion_scale == d.fusion_scale);
   CHECK(o.hog_box_scale == d.hog_box_scale);
   CHECK(o.hog_box_raise == d.hog_box_raise);
+  CHECK(o.hog_min_visible == d.hog_min_visible);
   CHECK(o.hog_snap == d.hog_snap);
   CHECK(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {fusion_scale: ranks, fusion_stats: observed}}"),
                                                "x.yaml"))
@@ -113,6 +114,8 @@ TEST_CASE("Tracker options: paper.yaml equals the defaults, bad keys are refused
                   InputError);
   CHECK_THROWS_AS(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {cues: Q}}"), "x.yaml")), InputError);
   CHECK_THROWS_AS(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {hog_box_raise: 0.7}}"), "x.yaml")),
+                  InputError);
+  CHECK_THROWS_AS(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {hog_min_visible: 1.5}}"), "x.yaml")),
                   InputError);
   CHECK_THROWS_AS(TrackerOptions::from_yaml(ConfigReader(YAML::Load("{tracking: {nope: 1}}"), "x.yaml")), InputError);
   CHECK_THROWS_AS(

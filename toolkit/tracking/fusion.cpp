@@ -69,7 +69,8 @@ FusionStats parse_fusion_stats(const std::string& s, const std::string& file, co
 }
 
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std::array<double, 3>>& raw,
-                  const CueSet& cues, double d_a_m, FusionAxis axis, FusionStats stats, FusionScale scale) {
+                  const CueSet& cues, double d_a_m, FusionAxis axis, FusionStats stats, FusionScale scale,
+                  const std::vector<std::array<bool, 3>>& no_evidence) {
   const std::size_t n = std::min(xy.size(), raw.size());
   FusionResult out;
   out.VL.assign(n, 0);
@@ -83,7 +84,10 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
   const int m = int(active.size());
   if (m == 0) return out;
 
-  // Unavailable values take the frame's lowest available value of that cue.
+  const bool any_ne = !no_evidence.empty();
+  auto ne = [&](std::size_t i, int c) { return any_ne && no_evidence[i][std::size_t(c)]; };
+  // Unavailable values take the frame's lowest available value of that cue
+  // (values without evidence are left out below instead).
   Eigen::MatrixXd X(n, m);
   for (int a = 0; a < m; ++a) {
     const int c = active[std::size_t(a)];
@@ -92,25 +96,40 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
       if (std::isfinite(raw[i][std::size_t(c)])) lo = std::min(lo, raw[i][std::size_t(c)]);
     if (!std::isfinite(lo)) lo = 0;
     for (std::size_t i = 0; i < n; ++i)
-      X(Eigen::Index(i), a) = std::isfinite(raw[i][std::size_t(c)]) ? raw[i][std::size_t(c)] : lo;
+      X(Eigen::Index(i), a) = ne(i, c) ? 0.0 : std::isfinite(raw[i][std::size_t(c)]) ? raw[i][std::size_t(c)] : lo;
   }
-  // Eq. 10-12: averages over the a_i points within d_a.
+  // Eq. 10-12: averages over the a_i points within d_a; a cue's average
+  // over the neighbours with evidence of it. A point none of whose
+  // neighbours has evidence of a cue has none itself (`blank`).
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(Eigen::Index(n), m);
+  std::vector<std::array<bool, 3>> blank(n, {false, false, false});
   const double d2 = d_a_m * d_a_m;
   for (std::size_t i = 0; i < n; ++i) {
-    int a_i = 0;
+    std::array<int, 3> a_i{0, 0, 0};
     for (std::size_t j = 0; j < n; ++j)
-      if ((xy[i] - xy[j]).squaredNorm() <= d2) {
-        S.row(Eigen::Index(i)) += X.row(Eigen::Index(j));
-        ++a_i;
-      }
-    S.row(Eigen::Index(i)) /= double(a_i);
+      if ((xy[i] - xy[j]).squaredNorm() <= d2)
+        for (int a = 0; a < m; ++a)
+          if (!ne(j, active[std::size_t(a)])) {
+            S(Eigen::Index(i), a) += X(Eigen::Index(j), a);
+            ++a_i[std::size_t(a)];
+          }
+    for (int a = 0; a < m; ++a) {
+      if (a_i[std::size_t(a)] > 0) S(Eigen::Index(i), a) /= double(a_i[std::size_t(a)]);
+      else blank[i][std::size_t(a)] = true;
+    }
   }
   // kRanks: each cue's averaged values replaced by their normal scores, so
   // every cue enters Eq. 13-17 with the same (Gaussian) spread whatever the
   // shape of its own distribution; see FusionScale.
+  // Points without evidence of the cue take no rank.
   if (scale == FusionScale::kRanks)
-    for (int a = 0; a < m; ++a) S.col(a) = normal_scores(S.col(a));
+    for (int a = 0; a < m; ++a) {
+      std::vector<Eigen::Index> seen;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!blank[i][std::size_t(a)]) seen.push_back(Eigen::Index(i));
+      if (seen.size() == n) S.col(a) = normal_scores(S.col(a));
+      else if (!seen.empty()) S(seen, a) = normal_scores(Eigen::VectorXd(S(seen, a)));
+    }
   // Which points the statistics of Eq. 13-16 are taken over. With
   // kObserved, only the points where every cue of the set was measured: a
   // point outside the camera has no H and no C, and the lowest-value
@@ -120,16 +139,34 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
   // Eq. 17. The stand-ins are then standardised with the observed points'
   // mean and deviation (they stay the lowest values). Fewer than two such
   // points: every point, as kAll.
+  // Points without evidence of a cue (`blank`) do not enter the
+  // statistics: that cue's mean and deviation leave them out, the
+  // covariance leaves them out altogether (a point counts there only with
+  // every cue), and their standardised value of the cue is 0, the frame's
+  // mean: neither for nor against them.
+  auto any_blank = [&](std::size_t i) {
+    for (int a = 0; a < m; ++a)
+      if (blank[i][std::size_t(a)]) return true;
+    return false;
+  };
   std::vector<Eigen::Index> rows;
   if (stats == FusionStats::kObserved)
     for (std::size_t i = 0; i < n; ++i) {
-      bool all_seen = true;
+      bool all_seen = !any_blank(i);
       for (int c : active) all_seen = all_seen && std::isfinite(raw[i][std::size_t(c)]);
       if (all_seen) rows.push_back(Eigen::Index(i));
     }
+  else
+    for (std::size_t i = 0; i < n; ++i)
+      if (!any_blank(i)) rows.push_back(Eigen::Index(i));
   if (rows.size() < 2) {
-    rows.resize(n);
-    for (std::size_t i = 0; i < n; ++i) rows[i] = Eigen::Index(i);
+    rows.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (!any_blank(i)) rows.push_back(Eigen::Index(i));
+    if (rows.size() < 2) {
+      rows.resize(n);
+      for (std::size_t i = 0; i < n; ++i) rows[i] = Eigen::Index(i);
+    }
   }
   out.stat_points = rows.size();
   const bool every_point = rows.size() == n;  // no copies then (the default)
@@ -139,10 +176,28 @@ FusionResult fuse(const std::vector<Eigen::Vector2d>& xy, const std::vector<std:
   // Eq. 13-15: standardise.
   Eigen::MatrixXd Z(Eigen::Index(n), m);
   for (int a = 0; a < m; ++a) {
-    const double mean = Ss.col(a).mean();
-    const double sd = std::sqrt((Ss.col(a).array() - mean).square().mean());
+    double mean = 0, sd = 0;
+    if (stats == FusionStats::kAll && any_ne) {
+      // Over every point with evidence of this cue.
+      double s1 = 0, s2 = 0;
+      int k = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!blank[i][std::size_t(a)]) {
+          s1 += S(Eigen::Index(i), a);
+          ++k;
+        }
+      mean = k > 0 ? s1 / k : 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!blank[i][std::size_t(a)]) s2 += (S(Eigen::Index(i), a) - mean) * (S(Eigen::Index(i), a) - mean);
+      sd = k > 0 ? std::sqrt(s2 / k) : 0.0;
+    } else {
+      mean = Ss.col(a).mean();
+      sd = std::sqrt((Ss.col(a).array() - mean).square().mean());
+    }
     Z.col(a) = sd > 1e-12 * std::max(1.0, std::abs(mean)) ? Eigen::VectorXd((S.col(a).array() - mean) / sd)
                                                             : Eigen::VectorXd::Zero(Eigen::Index(n));
+    for (std::size_t i = 0; i < n; ++i)
+      if (blank[i][std::size_t(a)]) Z(Eigen::Index(i), a) = 0;
   }
   // Eq. 16: covariance of the standardised values (their means over the
   // statistics' points are 0).

@@ -66,8 +66,18 @@ struct FusionResult {
 // first component unless that is a contrast between cues, see fusion.cpp)
 // and its eigenvalue, zeroing negative components. A cue constant over the frame standardises to 0. With one or two
 // cues the same code gives the 1x1 or 2x2 fusion.
+//
+// no_evidence (empty = none): no_evidence[i][c] marks the cue c at point i as
+// carrying no evidence either way (H where the image shows too little of
+// the person, TrackerOptions::hog_min_visible), unlike a NaN, which reads as
+// the frame's lowest value (a point outside the camera, where the robot does
+// not keep its target). Eq. 10-12 average a cue over the neighbours with
+// evidence of it; a point with none such has none itself: it is left out of
+// that cue's mean and deviation (Eq. 13-15) and out of the covariance (Eq.
+// 16), and its standardised value of the cue is 0, the frame's mean.
 FusionResult fuse(const std::vector<Eigen::Vector2d>& xy_m, const std::vector<std::array<double, 3>>& raw,
                   const CueSet& cues, double d_a_m, FusionAxis axis = FusionAxis::kAgreement,
-                  FusionStats stats = FusionStats::kAll, FusionScale scale = FusionScale::kMoments);
+                  FusionStats stats = FusionStats::kAll, FusionScale scale = FusionScale::kMoments,
+                  const std::vector<std::array<bool, 3>>& no_evidence = {});
 
 }  // namespace tagalong::tracking

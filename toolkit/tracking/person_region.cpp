@@ -5,7 +5,7 @@
 
 namespace tagalong::tracking {
 
-std::optional<cv::Rect> person_region(const CameraModel& cam, const Eigen::Vector2d& p, const PersonRegionOptions& opt) {
+std::optional<cv::Rect> person_box(const CameraModel& cam, const Eigen::Vector2d& p, const PersonRegionOptions& opt) {
   const Eigen::Vector2d cam_xy(cam.mount().x_m, cam.mount().y_m);
   const Eigen::Vector2d ray = p - cam_xy;
   if (ray.norm() < 1e-6) return std::nullopt;
@@ -22,12 +22,21 @@ std::optional<cv::Rect> person_region(const CameraModel& cam, const Eigen::Vecto
   if (y1 - y0 < opt.min_height_px) return std::nullopt;
   // Guard against absurd boxes (a point at the camera) before rounding to int.
   if (x1 - x0 > 1e5 || y1 - y0 > 1e5) return std::nullopt;
-  const cv::Rect full(int(std::lround(x0)), int(std::lround(y0)), std::max(1, int(std::lround(x1 - x0))),
-                      std::max(1, int(std::lround(y1 - y0))));
-  const cv::Rect img(0, 0, cam.intrinsics().width_px, cam.intrinsics().height_px);
-  const cv::Rect in = full & img;
-  if (in.area() < opt.min_visible * full.area()) return std::nullopt;
-  return in;
+  return cv::Rect(int(std::lround(x0)), int(std::lround(y0)), std::max(1, int(std::lround(x1 - x0))),
+                  std::max(1, int(std::lround(y1 - y0))));
+}
+
+double visible_share(const cv::Rect& box, const cv::Size& image) {
+  if (box.area() <= 0) return 0;
+  return double((box & cv::Rect(0, 0, image.width, image.height)).area()) / double(box.area());
+}
+
+std::optional<cv::Rect> person_region(const CameraModel& cam, const Eigen::Vector2d& p, const PersonRegionOptions& opt) {
+  const auto full = person_box(cam, p, opt);
+  if (!full) return std::nullopt;
+  const cv::Size img(cam.intrinsics().width_px, cam.intrinsics().height_px);
+  if (visible_share(*full, img) < opt.min_visible) return std::nullopt;
+  return *full & cv::Rect(0, 0, img.width, img.height);
 }
 
 std::vector<Eigen::Vector2d> local_centroids(const std::vector<Eigen::Vector2d>& xy, double r) {

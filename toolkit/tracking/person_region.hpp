@@ -18,8 +18,15 @@ struct PersonRegionOptions {
   double min_visible = 0.5;   // share of the region inside the image to count
 };
 
-// p_base_m: the person's floor position in the robot base frame. Empty when the
-// person is behind the camera, too small, or mostly outside the image.
+// The whole box a person standing at p_base_m (floor position, robot base
+// frame) projects to, not clipped by the image. Empty when the person is
+// behind the camera or too small (min_height_px).
+std::optional<cv::Rect> person_box(const CameraModel& cam, const Eigen::Vector2d& p_base_m,
+                                   const PersonRegionOptions& opt);
+// Share of `box`'s area inside an image of size `image` (0 for an empty box).
+double visible_share(const cv::Rect& box, const cv::Size& image);
+// person_box clipped to the image. Empty when person_box is, or when less
+// than min_visible of the box is inside the image.
 std::optional<cv::Rect> person_region(const CameraModel& cam, const Eigen::Vector2d& p_base_m,
                                       const PersonRegionOptions& opt);
 

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "laser/representative_points.hpp"
 #include "tracking/hog_cue.hpp"
+#include "tracking/person_region.hpp"
 
 namespace tagalong::tracking {
 
@@ -87,7 +88,19 @@ void Tracker::evaluate(const LaserScan& scan, const Images& im, std::vector<Poin
   if (want_h) {
     const auto t0 = Clock::now();
     const std::vector<double> h = hog_cue(*hog_, *im.bgr, regions, opt_);
-    for (std::size_t i = 0; i < pts.size(); ++i) pts[i].H = h[i];
+    // How much of the whole person's HOG window the image shows: a person
+    // near the robot is cut by the frame (head out of view) and the
+    // classifier, trained on whole pedestrians, reads the cut person as
+    // none; below hog_min_visible H carries no evidence there.
+    const cv::Size size = im.bgr->size();
+    const double aspect = hog_->window_aspect();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (!regions[i]) continue;
+      const auto full = person_box(*cam_, centre[i], opt_.region);
+      pts[i].H_visible =
+          full ? visible_share(hog_window(*full, opt_.hog_box_scale, aspect, opt_.hog_box_raise), size) : 0.0;
+      pts[i].H = pts[i].H_visible >= opt_.hog_min_visible ? h[i] : NAN;
+    }
     t.H_ms += ms_since(t0);
   }
   if (want_c) {
@@ -153,8 +166,16 @@ FrameResult Tracker::step(const LaserScan& scan, const cv::Mat* bgr, const Pose2
     xy[i] = out.points[i].xy_m;
     raw[i] = {out.points[i].L, out.points[i].H, out.points[i].C};
   }
+  // H where the image shows too little of the person is no evidence (not the
+  // lowest value, as outside the camera).
+  std::vector<std::array<bool, 3>> no_evidence;
+  if (opt_.hog_min_visible > 0) {
+    no_evidence.assign(out.points.size(), {false, false, false});
+    for (std::size_t i = 0; i < out.points.size(); ++i)
+      no_evidence[i][kH] = out.points[i].H_visible < opt_.hog_min_visible;  // false for NaN
+  }
   out.fusion = fuse(xy, raw, opt_.cues, opt_.d_a_mm / 1000.0, opt_.fusion_axis, opt_.fusion_stats,
-                    opt_.fusion_scale);
+                    opt_.fusion_scale, no_evidence);
   for (std::size_t i = 0; i < out.points.size(); ++i) {
     auto& p = out.points[i];
     p.VL = out.fusion.VL[i];

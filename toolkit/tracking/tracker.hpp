@@ -24,6 +24,7 @@ struct PointRecord {
   double angle_rad = 0;        // view angle, sensor frame (+left)
   Eigen::Vector2d xy_m;        // base frame
   double L = NAN, H = NAN, C = NAN;  // raw cues; NaN = off or unavailable here
+  double H_visible = NAN;      // share of the person's HOG window inside the image (NaN: H off or no region)
   double VL = 0, VH = 0, VC = 0, V = 0;
 };
 

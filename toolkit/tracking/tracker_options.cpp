@@ -13,7 +13,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   const ConfigReader c = root.child("tracking");
   c.allow_only({"cues", "d_a_mm", "eval_scope", "eval_radius_m", "color_samples", "lost_support_min",
                 "lost_frames", "reacquire_min_c", "seed", "person", "particle_filter", "hog_snap", "hog_path",
-                "hog_box_scale", "hog_box_raise", "fusion_axis", "fusion_stats", "fusion_scale", "region_centre_radius_m", "hog_shifts"});
+                "hog_box_scale", "hog_box_raise", "hog_min_visible", "fusion_axis", "fusion_stats", "fusion_scale", "region_centre_radius_m", "hog_shifts"});
   std::string cues = o.cues.name();
   c.get("cues", cues);
   o.cues = CueSet::parse(cues, c.file(), c.key_path("cues"));
@@ -29,6 +29,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   c.get("hog_path", o.hog_path);
   c.get("hog_box_scale", o.hog_box_scale);
   c.get("hog_box_raise", o.hog_box_raise);
+  c.get("hog_min_visible", o.hog_min_visible);
   if (c.has("fusion_axis"))
     o.fusion_axis = parse_fusion_axis(c.get_or<std::string>("fusion_axis", ""), c.file(), c.key_path("fusion_axis"));
   if (c.has("fusion_stats"))
@@ -41,6 +42,7 @@ TrackerOptions TrackerOptions::from_yaml(const ConfigReader& root) {
   if (!(o.region_centre_radius_m >= 0 && o.region_centre_radius_m <= 2)) c.fail("region_centre_radius_m", "must be in [0, 2]");
   if (!(o.hog_box_scale >= 0.5 && o.hog_box_scale <= 3)) c.fail("hog_box_scale", "must be in [0.5, 3]");
   if (!(o.hog_box_raise >= -0.5 && o.hog_box_raise <= 0.5)) c.fail("hog_box_raise", "must be in [-0.5, 0.5]");
+  if (!(o.hog_min_visible >= 0 && o.hog_min_visible <= 1)) c.fail("hog_min_visible", "must be in [0, 1]");
   parse_hog_path(o.hog_path, c.file(), c.key_path("hog_path"));
   if (o.hog_snap < 0) c.fail("hog_snap", "must be >= 0");
   const ConfigReader p = c.child("person");
