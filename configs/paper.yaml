@@ -190,15 +190,17 @@ mapping:
     max_corr_dist_m: 0.5
     transformation_epsilon: 1.0e-8
     fitness_epsilon: 1.0e-6
-  fusion:                     # our ICP's match fused with trusted odometry by covariances fitted to the log
-    enabled: false            # off: on it improved ATE on Radish (f079 2.09->0.93 m, edmonton 0.77->0.32, fhw 2.38->1.88)
-                              # but left RPE/gross as they were, cost ~0.1 ms/pair and lost walls on simulated logs (7 -> 6 of 12 >= 98 %):
-                              # the innovations cannot tell the odometry's heading drift from the match's own slide
-    min_pairs: 30             # innovations before the first fit (until then the match alone)
-    refit_every: 50
-    window: 200               # most recent innovations per fit
-    student_dof: 3.0          # heavy-tailed innovations: wrong locks and slips do not drag the fit
-    gate_chi2: 16.27          # 3-DoF chi-square 99.9 %: beyond it, the match alone
+  fusion:                     # our ICP's match Kalman-fused with the odometry from its keyframe by their information (odometry_fusion.hpp)
+    enabled: true             # simulated suite + 7 scenarios (21 logs): >= 98 % walls and no person cell 16 -> 19 of 21,
+                              # ICP ATE mean 0.020 -> 0.011 m (occlusion-2 0.146 -> 0.02 m); Radish: configs/radish.yaml
+    odometry_sigma_rel: 0.02  # translation sd per step, share of its length (the simulator's wheel slip is 1-4 %)
+    odometry_sigma_floor_m: 1.0e-4
+    odometry_turn_sigma_rel: 0.02            # heading sd per step, share of its turn (simulator: 2 %)...
+    odometry_heading_sigma_deg_per_m: 0.1    # ...plus this per metre (drift 0.002 rad/s at ~0.6 m/s is ~0.2 deg/m)
+    odometry_heading_sigma_floor_deg: 0.02   # ...plus this per step (drift 0.002 rad/s at 10 Hz: 0.011 deg)
+    match_information_scale: 0.3  # share of the point-to-line Hessian's information that counts (same 21 logs, 0.1 / 0.3 / 1.0:
+                                  # logs missed 3 / 2 / 3, ICP ATE mean 0.010 / 0.011 / 0.015 m, followed-person cells 0 / 0 / 4)
+    gate_chi2: 13.82          # 2-DoF chi-square 99.9 % (translation): beyond it, the match alone
   grid:
     resolution_m: 0.05        # the issue's default
     log_odds_hit: 0.85

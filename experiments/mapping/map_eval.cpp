@@ -88,7 +88,6 @@ LogEval evaluate_log(const Log& log, const mapping::MappingOptions& opt,
     e.warnings = t.warnings;
     e.poses = t.poses;
     e.reports = t.reports;
-    e.noise = t.noise;
     e.fused = t.fused;
     e.fusion_gated = t.fusion_gated;
     out.methods.push_back(e);

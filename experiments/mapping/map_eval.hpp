@@ -20,8 +20,7 @@ struct MethodEval {
   mapping::TrajectoryWarnings warnings;
   std::vector<Pose2> poses;                   // the estimated trajectory
   std::vector<mapping::PairReport> reports;   // per pair, when matched
-  mapping::NoiseModel noise;                  // icp: fitted match scale and odometry variances
-  std::size_t fused = 0, fusion_gated = 0;
+  std::size_t fused = 0, fusion_gated = 0;   // icp: matches fused with odometry, or outside the gate
 };
 
 struct LogEval {

@@ -27,7 +27,35 @@ struct MapEvalOptions {
   bool no_pcl = false;
   std::size_t worst = 0;
   std::string dump_dir;
+  std::string poses_dir;
 };
+
+// One row per scan: the reference pose, each method's pose and what our ICP
+// said about the pair (for diagnosis: where a trajectory leaves the
+// reference).
+void write_poses_csv(const std::string& dir, const Log& log, const eval::LogEval& le) {
+  std::filesystem::create_directories(dir);
+  const std::string path = (std::filesystem::path(dir) / (le.log + "-poses.csv")).string();
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw InputError(path, "", "cannot write");
+  std::fprintf(f, "scan,ref_x_m,ref_y_m,ref_theta_rad");
+  for (const auto& m : le.methods) std::fprintf(f, ",%s_x_m,%s_y_m,%s_theta_rad", m.name.c_str(), m.name.c_str(), m.name.c_str());
+  std::fprintf(f, ",icp_reference_scan,icp_matched,icp_degenerate,icp_fused,icp_inlier_fraction,icp_residual_m,icp_failure\n");
+  for (std::size_t k = 0; k < le.scans; ++k) {
+    const Pose2& r = log.reference_poses[k];
+    std::fprintf(f, "%zu,%.6f,%.6f,%.7f", k, r.x_m, r.y_m, r.theta_rad);
+    for (const auto& m : le.methods)
+      std::fprintf(f, ",%.6f,%.6f,%.7f", m.poses[k].x_m, m.poses[k].y_m, m.poses[k].theta_rad);
+    const auto* rep = le.methods.size() > 1 && k < le.methods[1].reports.size() ? &le.methods[1].reports[k] : nullptr;
+    if (rep)
+      std::fprintf(f, ",%zu,%d,%d,%d,%.4f,%.5f,%s", rep->reference_scan, int(rep->matched), int(rep->degenerate),
+                   int(rep->fused), rep->inlier_fraction, rep->residual_m, rep->failure.c_str());
+    else
+      std::fprintf(f, ",,,,,,,");
+    std::fprintf(f, "\n");
+  }
+  std::fclose(f);
+}
 
 int run_map_eval(const MapEvalOptions& o) {
   const mapping::MappingOptions opt = load_mapping_options(o.config);
@@ -55,6 +83,7 @@ int run_map_eval(const MapEvalOptions& o) {
       if (o.worst > 0 || !o.dump_dir.empty())
         eval::report_worst_pairs(log, le.log, le.methods[1], le.methods[0], o.worst ? o.worst : 10, o.dump_dir,
                                  std::cerr, opt);
+      if (!o.poses_dir.empty()) write_poses_csv(o.poses_dir, log, le);
     } catch (const std::exception& e) {
       ++failed;
       std::cerr << "map-eval: " << path << ": " << e.what() << " (skipped)\n";
@@ -100,18 +129,12 @@ int run_map_eval(const MapEvalOptions& o) {
         std::printf(" %s %.3f", le.methods[i].name.c_str(), le.methods[i].jitter.own_sd_deg);
       std::printf(" deg\n");
     }
-    if (le.methods.size() > 1 && le.methods[1].noise.fitted) {
+    if (le.methods.size() > 1 && le.methods[1].fused + le.methods[1].fusion_gated > 0) {
       const auto& m = le.methods[1];
-      jl["icp_fusion"] = {{"fused_pairs", m.fused},
-                          {"gated_pairs", m.fusion_gated},
-                          {"match_cov_scale", m.noise.kappa},
-                          {"odometry_sigma", {std::sqrt(m.noise.odometry_var(0)), std::sqrt(m.noise.odometry_var(1)),
-                                              std::sqrt(m.noise.odometry_var(2)) * 180.0 / M_PI}}};
+      jl["icp_fusion"] = {{"fused_pairs", m.fused}, {"gated_pairs", m.fusion_gated}};
       if (!o.json)
-        std::printf("icp fused with odometry at %zu pairs (%zu outside the gate); last fit: match covariance x %.3g, "
-                    "odometry sigma %.2g m, %.2g m, %.3g deg per step\n",
-                    m.fused, m.fusion_gated, m.noise.kappa, std::sqrt(m.noise.odometry_var(0)),
-                    std::sqrt(m.noise.odometry_var(1)), std::sqrt(m.noise.odometry_var(2)) * 180.0 / M_PI);
+        std::printf("icp fused with odometry by information at %zu pairs (%zu outside the gate: the match alone)\n",
+                    m.fused, m.fusion_gated);
     }
     if (!le.reference_suspect.empty() || le.icp_rpe1_reference_consistent.pairs > 0) {
       const auto& c = le.icp_rpe1_reference_consistent;
@@ -133,14 +156,16 @@ int run_map_eval(const MapEvalOptions& o) {
                                     {"person_occupied", rc.person_occupied},
                                     {"followed_person_occupied", rc.target_occupied},
                                     {"person_occupied_without_removal", rc.person_occupied_raw},
+                                    {"person_occupied_next_to_wall", rc.person_occupied_by_wall},
                                     {"wall_cells", rc.wall_cells},
                                     {"wall_present_fraction", rc.wall_fraction()},
                                     {"wall_within_one_cell_fraction", rc.wall_near_fraction()}};
       if (!o.json)
-        std::printf("moving objects, map at %-10s: person cells occupied %zu of %zu (%zu of them the followed person; without removal %zu; target 0), "
-                    "wall cells present %.1f %% (within one cell %.1f %%; target >= 98 %%)\n",
+        std::printf("moving objects, map at %-10s: person cells occupied %zu of %zu (%zu of them the followed person, %zu next to a wall cell; "
+                    "without removal %zu; target 0), wall cells present %.1f %% (within one cell %.1f %%; target >= 98 %%)\n",
                     name == "icp" ? "our ICP" : "true poses", rc.person_occupied, rc.person_cells,
-                    rc.target_occupied, rc.person_occupied_raw, 100.0 * rc.wall_fraction(), 100.0 * rc.wall_near_fraction());
+                    rc.target_occupied, rc.person_occupied_by_wall, rc.person_occupied_raw, 100.0 * rc.wall_fraction(),
+                    100.0 * rc.wall_near_fraction());
     }
     if (!o.json && le.methods.size() > 2 && le.methods[1].ms_per_pair > 0)
       std::printf("icp is %.1fx faster than pcl_icp per pair\n", le.methods[2].ms_per_pair / le.methods[1].ms_per_pair);
@@ -163,6 +188,8 @@ CommandRegistrar reg{"map-eval",
                        sub.add_flag("--no-pcl", o->no_pcl, "Skip the PCL baseline");
                        sub.add_option("--worst", o->worst, "List our ICP's N worst consecutive pairs (stderr)");
                        sub.add_option("--dump", o->dump_dir, "Draw the worst pairs as PNGs into this folder");
+                       sub.add_option("--poses", o->poses_dir,
+                                      "Write each log's reference and estimated poses per scan as CSV into this folder");
                        return [o] { return run_map_eval(*o); };
                      }};
 

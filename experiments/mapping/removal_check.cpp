@@ -59,6 +59,10 @@ RemovalCheck check_moving_object_removal(const Log& log, const mapping::Occupanc
     rc.person_occupied += occ;
     rc.target_occupied += occ && id == 0;
     rc.person_occupied_raw += raw.at(c.first, c.second) == Cell::Occupied;
+    bool by_wall = false;
+    for (int dy = -1; dy <= 1 && !by_wall; ++dy)
+      for (int dx = -1; dx <= 1 && !by_wall; ++dx) by_wall = wall.count({c.first + dx, c.second + dy}) > 0;
+    rc.person_occupied_by_wall += occ && by_wall;
   }
   for (const auto& c : wall) {
     if (!stat.in_bounds(c.first, c.second)) continue;

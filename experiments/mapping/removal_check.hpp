@@ -15,6 +15,10 @@ struct RemovalCheck {
   std::size_t person_occupied = 0; // of those, occupied in the static map
   std::size_t target_occupied = 0;      // ... of those, the followed person's (id 0)
   std::size_t person_occupied_raw = 0;  // ... in the map without removal
+  // ... of the occupied ones, those next to a wall cell (8-neighbour): a wall
+  // drawn one cell off (the wall figure's own tolerance) lands there when the
+  // person stood against it (return_obstacle-3, session 6).
+  std::size_t person_occupied_by_wall = 0;
   std::size_t wall_cells = 0;      // hit by a world beam
   std::size_t wall_present = 0;    // of those, occupied in the static map
   std::size_t wall_near = 0;       // ... or with an occupied 8-neighbour (1 cell tolerance)

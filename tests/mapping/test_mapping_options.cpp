@@ -24,10 +24,12 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.grid.min_see_through == d.grid.min_see_through);
   CHECK(o.grid.margin_m == d.grid.margin_m);
   CHECK(o.fusion.enabled == d.fusion.enabled);
-  CHECK(o.fusion.min_pairs == d.fusion.min_pairs);
-  CHECK(o.fusion.refit_every == d.fusion.refit_every);
-  CHECK(o.fusion.window == d.fusion.window);
-  CHECK(o.fusion.student_dof == d.fusion.student_dof);
+  CHECK(o.fusion.odometry_sigma_rel == d.fusion.odometry_sigma_rel);
+  CHECK(o.fusion.odometry_sigma_floor_m == d.fusion.odometry_sigma_floor_m);
+  CHECK(o.fusion.odometry_turn_sigma_rel == d.fusion.odometry_turn_sigma_rel);
+  CHECK(o.fusion.odometry_heading_sigma_deg_per_m == d.fusion.odometry_heading_sigma_deg_per_m);
+  CHECK(o.fusion.odometry_heading_sigma_floor_deg == d.fusion.odometry_heading_sigma_floor_deg);
+  CHECK(o.fusion.match_information_scale == d.fusion.match_information_scale);
   CHECK(o.fusion.gate_chi2 == d.fusion.gate_chi2);
   CHECK(o.icp.max_iterations == d.icp.max_iterations);
   CHECK(o.icp.max_corr_dist_start_m == d.icp.max_corr_dist_start_m);
@@ -94,4 +96,24 @@ TEST_CASE("every grid and score key the config accepts is read, not silently ign
   CHECK_THROWS_AS(MappingOptions::from_yaml(kneg), InputError);
   const ConfigReader zero(YAML::Load("{grid: {appear_persist_scans: 0}}"), "x.yaml", "mapping");
   CHECK_THROWS_AS(MappingOptions::from_yaml(zero), InputError);
+}
+
+TEST_CASE("every fusion key is read and validated") {
+  const ConfigReader c(YAML::Load("{fusion: {enabled: false, odometry_sigma_rel: 0.05, odometry_sigma_floor_m: 0.001,"
+                                  " odometry_turn_sigma_rel: 0.1, odometry_heading_sigma_deg_per_m: 1.5,"
+                                  " odometry_heading_sigma_floor_deg: 0.5, match_information_scale: 0.7, gate_chi2: 9.2}}"),
+                       "x.yaml", "mapping");
+  const MappingOptions o = MappingOptions::from_yaml(c);
+  CHECK(o.fusion.enabled == false);
+  CHECK(o.fusion.odometry_sigma_rel == 0.05);
+  CHECK(o.fusion.odometry_sigma_floor_m == 0.001);
+  CHECK(o.fusion.odometry_turn_sigma_rel == 0.1);
+  CHECK(o.fusion.odometry_heading_sigma_deg_per_m == 1.5);
+  CHECK(o.fusion.odometry_heading_sigma_floor_deg == 0.5);
+  CHECK(o.fusion.match_information_scale == 0.7);
+  CHECK(o.fusion.gate_chi2 == 9.2);
+  for (const char* bad : {"{fusion: {match_information_scale: 0}}", "{fusion: {odometry_sigma_floor_m: 0}}",
+                          "{fusion: {odometry_sigma_rel: -0.1}}", "{fusion: {gate_chi2: -1}}",
+                          "{fusion: {min_pairs: 30}}"})
+    CHECK_THROWS_AS(MappingOptions::from_yaml(ConfigReader(YAML::Load(bad), "x.yaml", "mapping")), InputError);
 }

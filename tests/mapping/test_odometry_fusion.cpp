@@ -1,12 +1,12 @@
 #include <cmath>
-#include <random>
 
 #include <doctest/doctest.h>
 
 #include "core/rng.hpp"
+#include "experiments/mapping/made_scene.hpp"
 #include "mapping/odometry_fusion.hpp"
 #include "mapping/plicp.hpp"
-#include "experiments/mapping/made_scene.hpp"
+#include "mapping/trajectory_builder.hpp"
 
 using namespace tagalong;
 using namespace tagalong::mapping;
@@ -14,71 +14,70 @@ using namespace tagalong::mapping;
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-// Innovations drawn from the model itself: match covariances alternate
-// between a room (small, round) and a corridor (wide open along x).
-std::deque<FusionSample> draw(double kappa, const Eigen::Vector3d& odo_sigma, const Eigen::Vector3d& bias, int n,
-                              std::uint64_t seed) {
-  Rng rng(seed);
-  std::normal_distribution<double> N(0.0, 1.0);
-  std::deque<FusionSample> out;
-  for (int k = 0; k < n; ++k) {
-    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-    if (k % 2) C.diagonal() << 0.05 * 0.05, 1e-4 * 1e-4 * 4, 1e-8 * 9;  // corridor: x hardly seen
-    else C.diagonal() << 1e-6, 1e-6, 1e-8;                              // room
-    const Eigen::Matrix3d S = kappa * C + Eigen::Matrix3d(odo_sigma.cwiseAbs2().asDiagonal());
-    const Eigen::Matrix3d L = S.llt().matrixL();
-    out.push_back({bias + L * Eigen::Vector3d(N(rng), N(rng), N(rng)), C});
-  }
-  return out;
+Eigen::Matrix3d diag(double a, double b, double c) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  m.diagonal() << a, b, c;
+  return m;
 }
 }  // namespace
 
-TEST_CASE("fit_noise recovers the match scale, the odometry spread and its bias from innovations") {
-  const double kappa = 4.0;
-  const Eigen::Vector3d sigma(0.01, 0.005, 0.2 * kDeg), bias(0.0, 0.0, -0.05 * kDeg);
-  const NoiseModel m = fit_noise(draw(kappa, sigma, bias, 2000, 3), 1e6);  // ~Gaussian likelihood
-  REQUIRE(m.fitted);
-  CHECK(m.kappa == doctest::Approx(kappa).epsilon(0.15));
-  for (int i = 0; i < 3; ++i) CHECK(std::sqrt(m.odometry_var(i)) == doctest::Approx(sigma(i)).epsilon(0.1));
-  CHECK(m.odometry_bias(2) == doctest::Approx(bias(2)).epsilon(0.2));
-  // Heavy tails: 5 % of the innovations are wrong locks 0.5 m / 10 deg off.
-  std::deque<FusionSample> s = draw(kappa, sigma, bias, 2000, 4);
-  for (std::size_t k = 0; k < s.size(); k += 20) s[k].innovation += Eigen::Vector3d(0.5, -0.5, 10 * kDeg);
-  const NoiseModel r = fit_noise(s, 3.0);
-  REQUIRE(r.fitted);
-  for (int i = 0; i < 3; ++i) CHECK(std::sqrt(r.odometry_var(i)) < 1.5 * sigma(i));
-  CHECK(std::abs(r.odometry_bias(2) - bias(2)) < 0.03 * kDeg);
-  // Too few samples: nothing fitted.
-  CHECK_FALSE(fit_noise(draw(kappa, sigma, bias, 3, 5), 3.0).fitted);
+TEST_CASE("fuse_with_odometry takes a corridor's unseen direction from odometry and the seen ones from the match") {
+  FusionOptions opt;
+  opt.match_information_scale = 1.0;
+  const Eigen::Matrix3d D = diag(1e-4, 1e-4, 1.0);  // odometry: 1 cm; its heading is never used
+  const Pose2 odo(0.50, 0.00, 0.0);
+  // x unseen by the match: odometry's x, the match's y and heading.
+  const FusedStep f = fuse_with_odometry(Pose2(0.62, 0.01, 0.3 * kDeg), diag(1.0, 1e-8, 1e-8), odo, D, opt);
+  REQUIRE(f.fused);
+  CHECK(f.motion.x_m == doctest::Approx(0.50 + 0.12 * 1e-4 / (1.0 + 1e-4)).epsilon(1e-9));
+  CHECK(f.motion.y_m == doctest::Approx(0.01 - 0.01 * 1e-8 / (1e-8 + 1e-4)).epsilon(1e-9));
+  CHECK(f.motion.theta_rad == doctest::Approx(0.3 * kDeg).epsilon(1e-12));
+  // Equal variances along x average; the fused variance halves.
+  const FusedStep g = fuse_with_odometry(Pose2(0.52, 0, 0), diag(1e-4, 1e-6, 1e-8), odo, D, opt);
+  CHECK(g.motion.x_m == doctest::Approx(0.51).epsilon(1e-12));
+  CHECK(g.covariance(0, 0) == doctest::Approx(0.5e-4).epsilon(1e-9));
+  // Only a share of the match's information counts: at 0.5 its variance
+  // doubles, so x = 0.52 + 2/3 (0.50 - 0.52).
+  FusionOptions half = opt;
+  half.match_information_scale = 0.5;
+  CHECK(fuse_with_odometry(Pose2(0.52, 0, 0), diag(1e-4, 1e-6, 1e-8), odo, D, half).motion.x_m ==
+        doctest::Approx(0.52 - 0.02 * 2.0 / 3.0).epsilon(1e-12));
+  // The heading stays the match's, even where the match correlates it with
+  // x; the fused variance of x is still C_xx D_xx / (C_xx + D_xx).
+  Eigen::Matrix3d C = diag(1e-4, 1e-6, 1e-6);
+  C(0, 2) = C(2, 0) = 0.5e-6;
+  const FusedStep h = fuse_with_odometry(Pose2(0.52, 0, 0.01), C, odo, D, opt);
+  CHECK(h.motion.theta_rad == 0.01);
+  CHECK(h.motion.x_m == doctest::Approx(0.51).epsilon(1e-12));
+  CHECK(h.covariance(0, 0) == doctest::Approx(0.5e-4).epsilon(1e-9));
+  CHECK(h.covariance(2, 2) == doctest::Approx(1e-6).epsilon(1e-9));
+  // Beyond the gate (a wheel slip of 0.3 m against 1 cm): the match alone.
+  const FusedStep k = fuse_with_odometry(Pose2(0.80, 0, 0), diag(1e-4, 1e-6, 1e-8), odo, D, opt);
+  CHECK_FALSE(k.fused);
+  CHECK(k.motion.x_m == 0.80);
+  // No usable covariance: the match alone.
+  CHECK_FALSE(fuse_with_odometry(Pose2(0.52, 0, 0), Eigen::Matrix3d::Constant(NAN), odo, D, opt).fused);
 }
 
-TEST_CASE("fuse_with_odometry takes a corridor's unseen direction from odometry and the seen ones from the match") {
-  NoiseModel m;
-  m.fitted = true;
-  m.kappa = 1.0;
-  m.odometry_var << 0.01 * 0.01, 0.01 * 0.01, (0.5 * kDeg) * (0.5 * kDeg);
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  C.diagonal() << 1.0, 1e-3 * 1e-3, (0.01 * kDeg) * (0.01 * kDeg);  // x unseen
-  const Pose2 odo(0.50, 0.00, 0.0), match(0.52, 0.01, 0.3 * kDeg);
-  const FusedStep f = fuse_with_odometry(match, C, odo, m, 16.27);
-  REQUIRE(f.fused);
-  CHECK(f.motion.x_m == doctest::Approx(0.50).epsilon(1e-3));      // odometry's
-  CHECK(f.motion.y_m == doctest::Approx(0.01).epsilon(0.02));       // the match's
-  CHECK(f.motion.theta_rad == doctest::Approx(0.3 * kDeg).epsilon(0.01));
-  // Hand-computed 1-D case: equal variances average.
-  C.diagonal() << 0.01 * 0.01, 1e-3 * 1e-3, (0.01 * kDeg) * (0.01 * kDeg);
-  const FusedStep g = fuse_with_odometry(Pose2(0.52, 0, 0), C, odo, m, 16.27);
-  CHECK(g.motion.x_m == doctest::Approx(0.51).epsilon(1e-9));
-  // The odometry's bias is taken off before fusing.
-  m.odometry_bias << 0.02, 0, 0;
-  CHECK(fuse_with_odometry(Pose2(0.52, 0, 0), C, odo, m, 16.27).motion.x_m == doctest::Approx(0.52).epsilon(1e-9));
-  // Beyond the gate (a wheel slip of 0.3 m): the match alone.
-  m.odometry_bias.setZero();
-  const FusedStep h = fuse_with_odometry(Pose2(0.80, 0, 0), C, odo, m, 16.27);
-  CHECK_FALSE(h.fused);
-  CHECK(h.motion.x_m == 0.80);
-  // No model yet: the match alone.
-  CHECK_FALSE(fuse_with_odometry(match, C, odo, NoiseModel{}, 16.27).fused);
+TEST_CASE("The keyframe filter composes odometry steps with standard deviations adding") {
+  FusionOptions opt;  // 2 % + 0.1 mm per step; heading 0.1 deg/m + 0.02 deg per step
+  KeyframeMotionFilter f(opt);
+  f.reset();
+  for (int i = 0; i < 10; ++i) f.predict(f.motion(), Pose2(0.1, 0, 0));
+  CHECK(f.motion().x_m == doctest::Approx(1.0).epsilon(1e-12));
+  // Straight along x: x and heading sd are the sums of the steps' sd.
+  CHECK(std::sqrt(f.covariance()(0, 0)) == doctest::Approx(10 * (0.02 * 0.1 + 1e-4)).epsilon(1e-9));
+  CHECK(std::sqrt(f.covariance()(2, 2)) == doctest::Approx(10 * (0.1 * 0.1 + 0.02) * kDeg).epsilon(1e-9));
+  // The heading's error widens the lateral one beyond the steps' own.
+  CHECK(f.covariance()(1, 1) > f.covariance()(0, 0) + 1e-7);
+  // Updated by a match seeing everything but x: x stays near odometry's.
+  const FusedStep u = f.update(Pose2(0.9, 0.001, 0), diag(1.0, 1e-8, 1e-8));
+  REQUIRE(u.fused);
+  CHECK(u.motion.x_m == doctest::Approx(1.0).epsilon(0.002));
+  CHECK(u.motion.y_m == doctest::Approx(0.001).epsilon(0.01));
+  CHECK(f.motion().x_m == u.motion.x_m);
+  f.reset();
+  CHECK(f.covariance().isZero());
 }
 
 TEST_CASE("PLICP's covariance is wide along a made corridor and narrow across it") {
@@ -97,4 +96,32 @@ TEST_CASE("PLICP's covariance is wide along a made corridor and narrow across it
   // Across the corridor: about residual^2 / (number of points) per wall pair.
   CHECK(std::sqrt(r.covariance(1, 1)) < 0.005);
   CHECK(std::sqrt(r.covariance(1, 1)) > 1e-4);
+}
+
+TEST_CASE("A match weak along a corridor and trailing there does not hold the filtered motion back") {
+  // occlusion-2's first keyframe in miniature: 30 steps of 5 cm along x,
+  // wheels good to 0.1 mm per step; each match against the keyframe sees y
+  // and heading well (1 mm, 0.01 deg) but x weakly (sd 10 cm) and trails the
+  // truth by 1 cm more every step. The filtered motion keeps the odometry's
+  // length: its x error is a weak match's pull, bounded by the variance ratio.
+  FusionOptions opt;
+  opt.odometry_sigma_rel = 0.0;
+  opt.match_information_scale = 1.0;
+  KeyframeMotionFilter f(opt);
+  f.reset();
+  const Eigen::Matrix3d C = diag(0.1 * 0.1, 1e-3 * 1e-3, (0.01 * kDeg) * (0.01 * kDeg));
+  double worst = 0;
+  for (int k = 1; k <= 30; ++k) {
+    f.predict(f.motion(), Pose2(0.05, 0, 0));
+    const double truth = 0.05 * k;
+    const FusedStep u = f.update(Pose2(truth - 0.01 * k, 0.0005, 0.0), C);
+    REQUIRE(u.fused);
+    worst = std::max(worst, std::abs(u.motion.x_m - truth));
+  }
+  // Step k's gain is about (k x 0.1 mm)^2 / (10 cm)^2 = 1e-6 k^2 toward a
+  // match 1 cm x k off: the pulls add up to about 1e-8 sum k^3 = 2 mm by
+  // k = 30, where the match alone trails by 0.3 m.
+  CHECK(worst < 0.003);
+  CHECK(worst > 0.001);
+  CHECK(f.motion().y_m == doctest::Approx(0.0005).epsilon(0.01));  // the match's
 }

@@ -68,17 +68,26 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   b.get("transformation_epsilon", o.pcl_icp.transformation_epsilon);
   b.get("fitness_epsilon", o.pcl_icp.fitness_epsilon);
   const ConfigReader f = c.child("fusion");
-  f.allow_only({"enabled", "min_pairs", "refit_every", "window", "student_dof", "gate_chi2"});
+  f.allow_only({"enabled", "odometry_sigma_rel", "odometry_sigma_floor_m", "odometry_turn_sigma_rel",
+                "odometry_heading_sigma_deg_per_m", "odometry_heading_sigma_floor_deg", "match_information_scale",
+                "gate_chi2"});
   f.get("enabled", o.fusion.enabled);
-  f.get("min_pairs", o.fusion.min_pairs);
-  f.get("refit_every", o.fusion.refit_every);
-  f.get("window", o.fusion.window);
-  f.get("student_dof", o.fusion.student_dof);
+  f.get("odometry_sigma_rel", o.fusion.odometry_sigma_rel);
+  f.get("odometry_sigma_floor_m", o.fusion.odometry_sigma_floor_m);
+  f.get("odometry_turn_sigma_rel", o.fusion.odometry_turn_sigma_rel);
+  f.get("odometry_heading_sigma_deg_per_m", o.fusion.odometry_heading_sigma_deg_per_m);
+  f.get("odometry_heading_sigma_floor_deg", o.fusion.odometry_heading_sigma_floor_deg);
+  f.get("match_information_scale", o.fusion.match_information_scale);
   f.get("gate_chi2", o.fusion.gate_chi2);
-  if (o.fusion.min_pairs < 4) f.fail("min_pairs", "must be at least 4");
-  if (o.fusion.window < o.fusion.min_pairs) f.fail("window", "must be at least min_pairs");
-  if (o.fusion.refit_every < 1) f.fail("refit_every", "must be at least 1");
-  if (!(o.fusion.student_dof > 0)) f.fail("student_dof", "must be positive");
+  for (const char* k : {"odometry_sigma_rel", "odometry_turn_sigma_rel", "odometry_heading_sigma_deg_per_m"}) {
+    double v = 0;
+    f.get(k, v);
+    if (!(v >= 0)) f.fail(k, "must be non-negative");
+  }
+  // A zero floor would make a standing robot's odometry exact (a singular prior).
+  if (!(o.fusion.odometry_sigma_floor_m > 0)) f.fail("odometry_sigma_floor_m", "must be positive");
+  if (!(o.fusion.odometry_heading_sigma_floor_deg > 0)) f.fail("odometry_heading_sigma_floor_deg", "must be positive");
+  if (!(o.fusion.match_information_scale > 0)) f.fail("match_information_scale", "must be positive");
   if (!(o.fusion.gate_chi2 > 0)) f.fail("gate_chi2", "must be positive");
   const ConfigReader g = c.child("grid");
   g.allow_only({"resolution_m", "log_odds_hit", "log_odds_free", "log_odds_min", "log_odds_max", "occupied_above",

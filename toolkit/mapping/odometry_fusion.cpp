@@ -2,142 +2,78 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
-#include <opencv2/core/optim.hpp>
 
 namespace tagalong::mapping {
 namespace {
-
-Eigen::Vector3d innovation_of(const Pose2& match, const Pose2& odometry) {
-  return {match.x_m - odometry.x_m, match.y_m - odometry.y_m, wrap_angle(match.theta_rad - odometry.theta_rad)};
+constexpr double kDeg = M_PI / 180.0;
 }
 
-// Negative Student-t log likelihood of the samples under parameters
-// p = (log kappa, log var_x, log var_y, log var_theta).
-class NoiseLikelihood : public cv::MinProblemSolver::Function {
- public:
-  NoiseLikelihood(const std::deque<FusionSample>& s, double dof, const Eigen::Vector3d& bias)
-      : s_(s), dof_(dof), b_(bias) {}
-  int getDims() const override { return 4; }
-  double calc(const double* p) const override {
-    for (int i = 0; i < 4; ++i)
-      if (!(std::abs(p[i]) < 80)) return 1e300;
-    const double kappa = std::exp(p[0]);
-    const Eigen::Vector3d d(std::exp(p[1]), std::exp(p[2]), std::exp(p[3]));
-    double nll = 0;
-    for (const auto& x : s_) {
-      Eigen::Matrix3d S = kappa * x.match_cov;
-      S.diagonal() += d;
-      const Eigen::LLT<Eigen::Matrix3d> llt(S);
-      if (llt.info() != Eigen::Success) return 1e300;
-      const Eigen::Vector3d nu = x.innovation - b_;
-      const double m = nu.dot(llt.solve(nu));
-      const Eigen::Matrix3d& L = llt.matrixLLT();
-      const double logdet = 2.0 * (std::log(L(0, 0)) + std::log(L(1, 1)) + std::log(L(2, 2)));
-      nll += 0.5 * logdet + 0.5 * (dof_ + 3.0) * std::log1p(m / dof_);
-    }
-    return nll;
-  }
-
- private:
-  const std::deque<FusionSample>& s_;
-  double dof_;
-  Eigen::Vector3d b_;
-};
-
-// Student-t weighted mean of the innovations under the model (one EM step
-// for the location).
-Eigen::Vector3d weighted_bias(const std::deque<FusionSample>& samples, const NoiseModel& m, double dof) {
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d r = Eigen::Vector3d::Zero();
-  for (const auto& x : samples) {
-    Eigen::Matrix3d S = m.kappa * x.match_cov;
-    S.diagonal() += m.odometry_var;
-    const Eigen::Matrix3d W = S.inverse();
-    const Eigen::Vector3d nu = x.innovation - m.odometry_bias;
-    const double w = (dof + 3.0) / (dof + nu.dot(W * nu));
-    A += w * W;
-    r += w * W * x.innovation;
-  }
-  const Eigen::Vector3d b = A.ldlt().solve(r);
-  return b.allFinite() ? b : m.odometry_bias;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
-NoiseModel fit_noise(const std::deque<FusionSample>& samples, double student_dof) {
-  NoiseModel m;
-  if (samples.size() < 4) return m;
-  // Start: kappa 1, odometry variances from the innovations' median squares
-  // (robust), floored so that the log stays finite.
-  std::vector<double> sq[3];
-  for (const auto& s : samples)
-    for (int i = 0; i < 3; ++i) sq[i].push_back(s.innovation(i) * s.innovation(i));
-  cv::Mat x0(1, 4, CV_64F), step(1, 4, CV_64F);
-  x0.at<double>(0) = 0.0;
-  for (int i = 0; i < 3; ++i) x0.at<double>(i + 1) = std::log(std::max(median(sq[i]), 1e-14));
-  step.setTo(2.0);  // e^2: the simplex spans a factor ~7 in each variance
-  cv::Ptr<cv::DownhillSolver> solver = cv::DownhillSolver::create();
-  solver->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 150, 1e-4));
-  cv::Mat x = x0.clone();
-  // Alternate: the spread given the bias (Nelder-Mead, restarted from the
-  // last optimum), the bias given the spread (weighted mean).
-  for (int round = 0; round < 3; ++round) {
-    solver->setFunction(cv::makePtr<NoiseLikelihood>(samples, student_dof, m.odometry_bias));
-    solver->setInitStep(round == 0 ? step : step * 0.5);
-    solver->minimize(x);
-    m.kappa = std::exp(x.at<double>(0));
-    for (int i = 0; i < 3; ++i) m.odometry_var(i) = std::exp(x.at<double>(i + 1));
-    if (round < 2) m.odometry_bias = weighted_bias(samples, m, student_dof);
-  }
-  m.fitted = std::isfinite(m.kappa) && m.odometry_var.allFinite() && m.kappa > 0 && (m.odometry_var.array() > 0).all();
-  return m;
+Eigen::Vector3d odometry_step_sigma(const Pose2& step, const FusionOptions& opt) {
+  const double d = step.translation().norm();
+  const double st = opt.odometry_sigma_rel * d + opt.odometry_sigma_floor_m;
+  const double sr = opt.odometry_turn_sigma_rel * std::abs(step.theta_rad) +
+                    (opt.odometry_heading_sigma_deg_per_m * d + opt.odometry_heading_sigma_floor_deg) * kDeg;
+  return {st, st, sr};
 }
 
 FusedStep fuse_with_odometry(const Pose2& match, const Eigen::Matrix3d& match_cov, const Pose2& odometry,
-                             const NoiseModel& model, double gate_chi2) {
+                             const Eigen::Matrix3d& odometry_cov, const FusionOptions& opt) {
   FusedStep out;
   out.motion = match;
-  if (!model.fitted || !match_cov.allFinite()) return out;
-  const Eigen::Vector3d nu = innovation_of(match, odometry) - model.odometry_bias;
-  const Eigen::Matrix3d C = model.kappa * match_cov;
-  const Eigen::Matrix3d D = model.odometry_var.asDiagonal();
-  const Eigen::LLT<Eigen::Matrix3d> S(C + D);
+  if (!match_cov.allFinite() || !odometry_cov.allFinite() || !(opt.match_information_scale > 0)) return out;
+  const Eigen::Matrix3d C = match_cov / opt.match_information_scale;
+  const Eigen::Vector2d nu(odometry.x_m - match.x_m, odometry.y_m - match.y_m);
+  const Eigen::LLT<Eigen::Matrix2d> S(C.topLeftCorner<2, 2>() + odometry_cov.topLeftCorner<2, 2>());
   if (S.info() != Eigen::Success) return out;
   out.mahalanobis2 = nu.dot(S.solve(nu));
-  if (!(out.mahalanobis2 <= gate_chi2)) return out;
-  // Information-weighted mean, written as a Kalman update from the match:
-  // x = match - C (C + D)^-1 nu  (C huge along a corridor: odometry there).
-  const Eigen::Vector3d x = Eigen::Vector3d(match.x_m, match.y_m, match.theta_rad) - C * S.solve(nu);
-  out.motion = Pose2(x(0), x(1), wrap_angle(x(2)));
+  if (!std::isfinite(out.mahalanobis2) || out.mahalanobis2 > opt.gate_chi2) return out;
+  // The match's translation updated by the odometry's (Kalman gain
+  // C_tt (C_tt + D)^-1); its heading is kept. Moving the heading along the
+  // match's own x-heading correlation (Censi's estimate, correspondences
+  // held fixed) made the simulated maps worse: walls >= 98 % in 17 of 21
+  // logs against 19 with the heading kept (session 6). Covariance by the
+  // Joseph form, which holds for any gain.
+  Eigen::Matrix<double, 3, 2> K = Eigen::Matrix<double, 3, 2>::Zero();
+  K.topRows<2>() = S.solve(C.topLeftCorner<2, 2>()).transpose();
+  const Eigen::Vector3d dx = K * nu;
+  out.motion = Pose2(match.x_m + dx(0), match.y_m + dx(1), match.theta_rad);
+  Eigen::Matrix<double, 2, 3> H = Eigen::Matrix<double, 2, 3>::Zero();
+  H.leftCols<2>().setIdentity();
+  const Eigen::Matrix3d IKH = Eigen::Matrix3d::Identity() - K * H;
+  out.covariance = IKH * C * IKH.transpose() + K * odometry_cov.topLeftCorner<2, 2>() * K.transpose();
   out.fused = true;
   return out;
 }
 
-FusedStep OdometryFusion::step(const Pose2& match, const Eigen::Matrix3d& match_cov, const Pose2& odometry) {
-  FusedStep r;
-  r.motion = match;
-  if (!opt_.enabled || !match_cov.allFinite()) return r;
-  r = fuse_with_odometry(match, match_cov, odometry, model_, opt_.gate_chi2);
-  if (r.fused) ++fused_;
-  else if (model_.fitted) ++gated_;
-  samples_.push_back({innovation_of(match, odometry), match_cov});
-  while (samples_.size() > opt_.window) samples_.pop_front();
-  ++since_fit_;
-  if (samples_.size() >= opt_.min_pairs && (!model_.fitted || since_fit_ >= opt_.refit_every)) {
-    const NoiseModel m = fit_noise(samples_, opt_.student_dof);
-    if (m.fitted) model_ = m;
-    since_fit_ = 0;
-  }
-  return r;
+void KeyframeMotionFilter::reset() {
+  motion_ = Pose2();
+  cov_.setZero();
+}
+
+void KeyframeMotionFilter::predict(const Pose2& from_key, const Pose2& step) {
+  motion_ = from_key;
+  // X' = X * u: dX'/dX = [I, R(th) J u; 0 1], J the 90-degree turn.
+  const double c = std::cos(motion_.theta_rad), s = std::sin(motion_.theta_rad);
+  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+  F(0, 2) = -s * step.x_m - c * step.y_m;
+  F(1, 2) = c * step.x_m - s * step.y_m;
+  cov_ = F * cov_ * F.transpose();
+  // The step's sd adds to the sd (systematic errors); taken as white noise
+  // (variances adding), the first try let the simulator's heading drift
+  // through. Translation is isotropic, so the keyframe's axes do not matter.
+  const Eigen::Vector3d g = odometry_step_sigma(step, opt_);
+  for (int i = 0; i < 3; ++i) cov_(i, i) += 2.0 * std::sqrt(std::max(cov_(i, i), 0.0)) * g(i) + g(i) * g(i);
+  motion_ = motion_ * step;
+}
+
+FusedStep KeyframeMotionFilter::update(const Pose2& match, const Eigen::Matrix3d& match_cov) {
+  FusedStep f = fuse_with_odometry(match, match_cov, motion_, cov_, opt_);
+  // Not fused (one of the two is wrong): the match is kept, the predicted
+  // covariance too (the wider of what is known).
+  motion_ = f.motion;
+  if (f.fused) cov_ = f.covariance;
+  return f;
 }
 
 }  // namespace tagalong::mapping

@@ -1,27 +1,29 @@
 #pragma once
-// Fusing a scan match with the odometry increment by their covariances, both
-// estimated from the log itself.
+// Fusing each scan match with odometry by the information each carries.
 //
-// The match's covariance comes from ICP (PlIcpResult::covariance: residual^2
-// times the inverse point-to-line Hessian, Censi-style); its shape is right
-// (a corridor leaves one direction wide open) but its scale is not, so it is
-// multiplied by a factor `kappa`. The odometry's covariance is diagonal
-// (x, y, theta of the increment), unknown per log: the simulator's wheels
-// are good to 0.3 mm per step, the Radish logs' to centimetres and degrees.
-// Odometry also errs systematically (a heading drift, a wheel-radius error):
-// a bias b per step. All are fitted by maximum likelihood to the innovations
-// nu = match - odometry of the pairs seen so far, nu ~ t(b, kappa C_k + D):
-// b is the innovations' robust weighted mean (alternating with the rest),
-// so the fused heading follows the odometry's short-term precision and the
-// match's long-term mean (without b, the simulator's 0.01 deg per scan drift
-// was trusted as truth). Pairs in rooms
-// (small C_k) tell D, pairs in corridors (large C_k along the corridor) tell
-// kappa. The likelihood is a Student-t, so wrong locks and wheel slips do not
-// drag the fit. The fused increment is the information-weighted mean; an
+// The match's information is its own: the Hessian of the point-to-line cost
+// at the final pose over the squared residual (PlIcpResult::covariance is its
+// inverse), large across a corridor's walls, small along them. The residuals
+// are not independent (neighbouring points share line fits), so only a
+// share `match_information_scale` of it counts, a constant measured once
+// (configs/paper.yaml), not fitted per log.
+//
+// The odometry's covariance follows the wheels' error model: each step's
+// translation errs by a share of its length, its heading by a share of its
+// turn plus a share per metre and a floor per step; the errors are
+// systematic as much as random (a wheel-radius error, a constant heading
+// drift), so each step adds to the standard deviation, not to the variance.
+//
+// A Kalman filter of the motion keyframe -> scan: reset at each keyframe
+// (the motion is exactly zero there), predicted by each odometry step from
+// the last estimate, updated by the match. Only the odometry's translation
+// is fused: its heading error is a drift of one sign that every keyframe
+// would take a share of, while the scans see heading whenever they see a
+// wall; the heading error still widens the translation covariance through
+// the prediction. The fused heading is the match's. Where the match is unconstrained (along a corridor) the
+// motion follows odometry, where it sees well it keeps the match. An
 // innovation beyond the chi-square gate is not fused (one of the two is
-// wrong, and the match, having passed its own checks, is kept).
-#include <cstddef>
-#include <deque>
+// wrong; the match, having passed its own checks, is kept).
 #include <Eigen/Core>
 
 #include "core/pose2.hpp"
@@ -29,54 +31,51 @@
 namespace tagalong::mapping {
 
 struct FusionOptions {
-  bool enabled = false;  // see configs/paper.yaml: better ATE on the Radish logs, worse simulated maps
-  std::size_t min_pairs = 30;     // innovations needed before the first fit (until then: the match alone)
-  std::size_t refit_every = 50;   // pairs between fits
-  std::size_t window = 200;       // most recent innovations used by a fit
-  double student_dof = 3.0;       // heavy tails of the innovation likelihood
-  double gate_chi2 = 16.27;       // 3-DoF chi-square, 99.9 %: beyond it, not fused
+  bool enabled = true;
+  double odometry_sigma_rel = 0.02;               // translation sd per step: this share of its length...
+  double odometry_sigma_floor_m = 1e-4;           // ...plus this
+  double odometry_turn_sigma_rel = 0.02;          // heading sd per step: this share of its turn...
+  double odometry_heading_sigma_deg_per_m = 0.1;  // ...plus this per metre driven...
+  double odometry_heading_sigma_floor_deg = 0.02; // ...plus this
+  double match_information_scale = 0.3;           // share of the Hessian's information that counts
+  double gate_chi2 = 13.82;                       // 2-DoF chi-square 99.9 % (translation)
 };
 
-struct NoiseModel {
-  bool fitted = false;
-  double kappa = 1.0;                               // match covariance scale
-  Eigen::Vector3d odometry_var = Eigen::Vector3d::Ones();  // (m^2, m^2, rad^2)
-  Eigen::Vector3d odometry_bias = Eigen::Vector3d::Zero(); // added to the odometry increment (m, m, rad)
-};
-
-struct FusionSample {
-  Eigen::Vector3d innovation;   // match - odometry (x_m, y_m, theta_rad wrapped)
-  Eigen::Matrix3d match_cov;    // unscaled match covariance
-};
-
-// Maximum-likelihood fit of kappa and the odometry variances (Nelder-Mead in
-// log space). Needs at least 4 samples.
-NoiseModel fit_noise(const std::deque<FusionSample>& samples, double student_dof);
+// Standard deviations of (x_m, y_m, theta_rad) of one odometry step.
+Eigen::Vector3d odometry_step_sigma(const Pose2& step, const FusionOptions& opt);
 
 struct FusedStep {
   Pose2 motion;
-  bool fused = false;       // false: outside the gate (the match is returned)
-  double mahalanobis2 = 0;  // of the innovation under kappa C + D
+  bool fused = false;       // false: outside the gate or no usable covariance (the match is returned)
+  double mahalanobis2 = 0;  // of the translation innovation under both covariances
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Constant(NAN);  // of the fused motion (when fused)
 };
+// The match (covariance `match_cov` as PlIcpResult gives it, before
+// match_information_scale) updated by the odometry's translation
+// (`odometry`, covariance `odometry_cov`, only its translation block used).
 FusedStep fuse_with_odometry(const Pose2& match, const Eigen::Matrix3d& match_cov, const Pose2& odometry,
-                             const NoiseModel& model, double gate_chi2);
+                             const Eigen::Matrix3d& odometry_cov, const FusionOptions& opt);
 
-// Keeps the innovations and the current fit along a trajectory (causal: the
-// fit used at pair k comes from pairs before k).
-class OdometryFusion {
+class KeyframeMotionFilter {
  public:
-  explicit OdometryFusion(const FusionOptions& opt = {}) : opt_(opt) {}
-  // Fuses (when a model is fitted) and then records the pair's innovation.
-  FusedStep step(const Pose2& match, const Eigen::Matrix3d& match_cov, const Pose2& odometry);
-  const NoiseModel& model() const { return model_; }
-  std::size_t fused() const { return fused_; }
-  std::size_t gated() const { return gated_; }
+  explicit KeyframeMotionFilter(const FusionOptions& opt = {}) : opt_(opt) {}
+  // At a new keyframe.
+  void reset();
+  // One odometry step from `from_key` (our estimate of the motion keyframe
+  // -> previous scan; the filter's own, unless a rule outside it overrode
+  // it): the motion becomes from_key * step.
+  void predict(const Pose2& from_key, const Pose2& step);
+  // The match of this scan against the keyframe: returns the fused motion
+  // (the match itself when not fused, keeping the predicted covariance) and
+  // continues from it.
+  FusedStep update(const Pose2& match, const Eigen::Matrix3d& match_cov);
+  const Pose2& motion() const { return motion_; }
+  const Eigen::Matrix3d& covariance() const { return cov_; }
 
  private:
   FusionOptions opt_;
-  NoiseModel model_;
-  std::deque<FusionSample> samples_;
-  std::size_t since_fit_ = 0, fused_ = 0, gated_ = 0;
+  Pose2 motion_;
+  Eigen::Matrix3d cov_ = Eigen::Matrix3d::Zero();
 };
 
 }  // namespace tagalong::mapping

@@ -77,7 +77,7 @@ struct PlIcpResult {
   // pose (Censi's estimate with the correspondences held fixed). It has the
   // right shape (large along a corridor) but not a calibrated scale: the
   // residuals are not independent (shared neighbours in the line fits) and
-  // wrong pairs are not in it. mapping/odometry_fusion.hpp fits the scale.
+  // wrong pairs are not in it. mapping/odometry_fusion.hpp counts a share of it.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   std::string failure;     // why not ok
 };

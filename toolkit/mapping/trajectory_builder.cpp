@@ -104,7 +104,8 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
     res.reports.assign(n, PairReport());
     double ms = 0;
     long iters = 0;
-    OdometryFusion fusion(opt.fusion);
+    // The motion from the keyframe, filtered (mapping/odometry_fusion.hpp).
+    KeyframeMotionFilter motion_filter(opt.fusion);
     // Against an older keyframe the seed's unseen direction (a corridor's
     // length) is our own pose of k-1 plus one odometry step: better than the
     // correlative score, which fades with the distance from the keyframe and
@@ -128,6 +129,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         // it is also what a corridor's unseen direction is put back to.
         const Pose2 step_seed = trusted[k] || k < 2 ? odo[k] : res.increments[k - 1];
         key_trusted = key_trusted && trusted[k];
+        motion_filter.predict(res.poses[key_k].between(res.poses[k - 1]), odo[k]);
         // Keyframe -> k: our estimate to k-1, then the step's seed. At a gap
         // of one scan this is the step's seed itself.
         const Pose2 seed = key_k + 1 == k ? step_seed : res.poses[key_k].between(res.poses[k - 1]) * step_seed;
@@ -207,13 +209,17 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             ok = false;
           }
         }
-        // The fitted noise model is per scan step: fusion only where the
-        // keyframe is the previous scan.
-        if (ok && matcher == Matcher::PlIcp && trusted[k] && key_k + 1 == k) {
+        // The match fused with the odometry from the keyframe by their
+        // information: a direction the scans hardly see (a corridor's length,
+        // occlusion-2 slid 0.6 m along one without being flagged degenerate)
+        // follows the odometry.
+        if (ok && matcher == Matcher::PlIcp && key_trusted && opt.fusion.enabled) {
           const double t1 = thread_cpu_ms();
-          const FusedStep f = fusion.step(u, match_cov, odo[k]);
+          const FusedStep f = motion_filter.update(u, match_cov);
           u = f.motion;
           rep.fused = f.fused;
+          if (f.fused) ++res.fused;
+          else ++res.fusion_gated;
           ms += thread_cpu_ms() - t1;
         }
         if (!ok && enough) ++res.warnings.match_failed;
@@ -234,12 +240,10 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         key = std::move(cur);
         key_k = k;
         key_trusted = true;
+        motion_filter.reset();
       }
     }
     res.match_ms = ms;
-    res.noise = fusion.model();
-    res.fused = fusion.fused();
-    res.fusion_gated = fusion.gated();
     res.iterations_mean = res.pairs ? double(iters) / double(res.pairs) : 0.0;
     return res;
   }

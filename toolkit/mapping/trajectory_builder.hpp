@@ -47,8 +47,7 @@ struct TrajectoryResult {
   TrajectoryWarnings warnings;
   std::vector<std::string> messages;  // first few warnings in words
   std::vector<PairReport> reports;    // per scan k >= 1 (size = poses.size(); PLICP / PCL only)
-  NoiseModel noise;                   // PLICP: the last fit of match scale and odometry variances
-  std::size_t fused = 0, fusion_gated = 0;
+  std::size_t fused = 0, fusion_gated = 0;  // PLICP matches fused with odometry, or outside the gate
   double ms_per_pair() const { return pairs ? match_ms / double(pairs) : 0.0; }
 };
 
