@@ -82,6 +82,12 @@ struct Level {
   int n = 0;
   std::vector<int> ptr, col, diag;  // CSR; diag[i] = position of (i, i)
   std::vector<double> val, inv_diag;
+  // Coarse levels as the cycle sees them: the off-diagonal entries in float
+  // (CSR without the diagonal, so the smoother has no branch per entry) and
+  // the diagonal in double. Level 0 uses MultigridCache::fine instead.
+  std::vector<int> optr, ocol;
+  std::vector<float> oval;
+  std::vector<double> dval;
   std::vector<int> agg;             // node -> node of the next level
   std::vector<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
   std::vector<int> bx, by;          // block coordinates at this level
@@ -183,20 +189,20 @@ void coarsen(Level& f, Level& c, SetupScratch& sc) {
   c.val.assign(c.col.size(), 0.0);
 }
 
+// Coarse levels (l >= 1) only: they use the float off-diagonal copy.
 void gauss_seidel(Level& L, bool forward) {
   for (int k = 0; k < L.n; ++k) {
     const int i = forward ? k : L.n - 1 - k;
     double s = L.b[i];
-    for (int p = L.ptr[i]; p < L.ptr[i + 1]; ++p)
-      if (p != L.diag[i]) s -= L.val[p] * L.x[L.col[p]];
+    for (int p = L.optr[i]; p < L.optr[i + 1]; ++p) s -= double(L.oval[p]) * L.x[L.ocol[p]];
     L.x[i] = s * L.inv_diag[i];
   }
 }
 
 void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
   for (int i = 0; i < L.n; ++i) {
-    double s = 0;
-    for (int p = L.ptr[i]; p < L.ptr[i + 1]; ++p) s += L.val[p] * x[L.col[p]];
+    double s = L.dval[i] * x[i];
+    for (int p = L.optr[i]; p < L.optr[i + 1]; ++p) s += double(L.oval[p]) * x[L.ocol[p]];
     y[i] = s;
   }
 }
@@ -234,6 +240,10 @@ struct MultigridCache : SolverCache {
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
   std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
+  // Level 0's off-diagonal entries in double (same neighbours as `fine`, unit
+  // diagonal): the Krylov product and the first Galerkin product use these,
+  // so level 0 needs no CSR values.
+  std::vector<std::array<double, 4>> fine_wd;
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta, rhs, diag_shift;
   std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
@@ -293,8 +303,9 @@ struct MultigridCache : SolverCache {
       }
       L.ptr[k + 1] = int(L.col.size());
     }
-    L.val.assign(L.col.size(), 0.0);
+    L.val.clear();  // level 0's values live in fine / fine_wd
     fine.resize(n);
+    fine_wd.assign(n, {0.0, 0.0, 0.0, 0.0});
     for (int k = 0; k < n; ++k)
       for (int q = 0; q < 4; ++q) {
         fine[k].nb[q] = nb_pos[k][q] >= 0 ? L.col[nb_pos[k][q]] : k;
@@ -311,13 +322,26 @@ struct MultigridCache : SolverCache {
       coarsen(levels[count - 1], levels[count], setup);
     }
     levels.resize(count);
+    for (std::size_t l = 1; l < levels.size(); ++l) {
+      Level& lv = levels[l];
+      lv.optr.assign(lv.n + 1, 0);
+      lv.ocol.clear();
+      lv.ocol.reserve(lv.col.size() - lv.n);
+      for (int i = 0; i < lv.n; ++i) {
+        for (int p = lv.ptr[i]; p < lv.ptr[i + 1]; ++p)
+          if (p != lv.diag[i]) lv.ocol.push_back(lv.col[p]);
+        lv.optr[i + 1] = int(lv.ocol.size());
+      }
+      lv.oval.assign(lv.ocol.size(), 0.0f);
+      lv.dval.assign(lv.n, 0.0);
+    }
     const double tc = thread_cpu_ms();
     // The K-cycle's vectors are needed on the coarse levels only (fresh
     // memory is page faults: ~10 us a page on this machine).
     for (std::size_t l = 0; l < levels.size(); ++l) {
       Level& lv = levels[l];
-      lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0);
-      if (l > 0) lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
+      lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0);
+      if (l > 0) lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
     }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
@@ -376,13 +400,8 @@ struct MultigridCache : SolverCache {
   }
 
   double evaluate_row(const std::vector<double>& u, int k) {
-    Level& L = levels[0];
-    L.val[L.diag[k]] = 1.0;
     if (!active[k]) {
-      for (int q = 0; q < 4; ++q) {
-        if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = 0.0;
-        fine[k].w[q] = 0.0f;
-      }
+      for (int q = 0; q < 4; ++q) fine_wd[k][q] = 0.0, fine[k].w[q] = 0.0f;
       F[k] = 0;
       return 0.0;
     }
@@ -415,7 +434,7 @@ struct MultigridCache : SolverCache {
     const double inv = 1.0 / s;
     for (int q = 0; q < 4; ++q) {
       const double v = nb_pos[k][q] >= 0 ? -e[q] * inv : 0.0;
-      if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = v;
+      fine_wd[k][q] = v;
       fine[k].w[q] = float(v);
     }
     return std::abs(F[k]);
@@ -436,16 +455,27 @@ struct MultigridCache : SolverCache {
     for (std::size_t l = 0; l + 1 < levels.size(); ++l) {
       Level &f = levels[l], &c = levels[l + 1];
       std::fill(c.val.begin(), c.val.end(), 0.0);
-      for (int i = 0; i < f.n; ++i) {
-        if (l == 0 && !active[i]) continue;  // identity rows would fake a sink on the coarse level
-        for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) c.val[f.cmap[p]] += f.val[p];
+      if (l == 0) {
+        for (int i = 0; i < f.n; ++i) {
+          if (!active[i]) continue;  // identity rows would fake a sink on the coarse level
+          c.val[f.cmap[f.diag[i]]] += 1.0;
+          for (int q = 0; q < 4; ++q)
+            if (nb_pos[i][q] >= 0) c.val[f.cmap[nb_pos[i][q]]] += fine_wd[i][q];
+        }
+      } else {
+        for (int i = 0; i < f.n; ++i)
+          for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) c.val[f.cmap[p]] += f.val[p];
       }
       for (int I = 0; I < c.n; ++I)
         if (c.val[c.diag[I]] == 0.0) c.val[c.diag[I]] = 1.0;  // an aggregate of blocked cells only
     }
-    for (auto& lv : levels) {
+    for (std::size_t l = 1; l < levels.size(); ++l) {
+      Level& lv = levels[l];
       lv.inv_diag.resize(lv.n);
-      for (int i = 0; i < lv.n; ++i) lv.inv_diag[i] = 1.0 / lv.val[lv.diag[i]];
+      for (int i = 0, o = 0; i < lv.n; ++i)
+        for (int p = lv.ptr[i]; p < lv.ptr[i + 1]; ++p)
+          if (p == lv.diag[i]) lv.dval[i] = lv.val[p], lv.inv_diag[i] = 1.0 / lv.val[p];
+          else lv.oval[o++] = float(lv.val[p]);
     }
     const Level& cl = levels.back();
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(cl.n, cl.n);
@@ -552,9 +582,14 @@ struct MultigridCache : SolverCache {
     }
   }
   void apply_a(const std::vector<double>& x, std::vector<double>& y) const {
-    spmv(levels[0], x, y);
+    const int n = levels[0].n;
+    for (int k = 0; k < n; ++k) {
+      const int* nb = fine[k].nb;
+      const double* w = fine_wd[k].data();
+      y[k] = x[k] + (w[0] * x[nb[0]] + w[1] * x[nb[1]]) + (w[2] * x[nb[2]] + w[3] * x[nb[3]]);
+    }
     if (linear_mode)
-      for (int k = 0; k < levels[0].n; ++k) y[k] += diag_shift[k] * x[k];
+      for (int k = 0; k < n; ++k) y[k] += diag_shift[k] * x[k];
   }
 
   // BiCGStab, right preconditioned, for A delta = rhs from delta = 0, until
@@ -676,7 +711,9 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
       throw RuntimeError("planning: multigrid Newton did not reach residual " + std::to_string(opts.residual_tol) +
                          " in " + std::to_string(steps) + " steps (at " + std::to_string(res) + ")");
+    const double tg0 = thread_cpu_ms();
     mg.galerkin();
+    const double tg1 = thread_cpu_ms();
     // Inexact Newton: far from the solution the linearisation, not the
     // linear solve, limits the step, so the linear tolerance follows the
     // residual (Eisenstat and Walker's idea, in its simplest form). A loose
@@ -684,7 +721,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.5 * res, opts.newton_linear_rel, 0.5);
     const int its = mg.newton_step(rel, accurate ? 300 : std::max(1, opts.newton_linear_iterations));
     linear += its;
-    if (trace_enabled()) std::fprintf(stderr, "multigrid: Newton step %d from residual %.3g, %d BiCGStab its\n", steps, res, its);
+    if (trace_enabled()) std::fprintf(stderr, "multigrid: Newton step %d from residual %.3g, %d BiCGStab its (CPU ms: galerkin %.1f, BiCGStab %.1f)\n", steps, res, its, tg1 - tg0, thread_cpu_ms() - tg1);
     for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
       if (mg.active[k]) {
         double& u = pot.u[mg.cell_of[k]];
@@ -692,7 +729,9 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
         u = std::max(0.0, u + mg.delta[k]);  // psi <= 1 (maximum principle)
       }
     ++steps;
+    const double te0 = thread_cpu_ms();
     const double res_new = mg.evaluate(pot.u);
+    if (trace_enabled()) std::fprintf(stderr, "multigrid: evaluate %.1f ms CPU (this thread)\n", thread_cpu_ms() - te0);
     if (!accurate && !(res_new <= 10 * res + 1)) {
       for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
         if (mg.active[k]) pot.u[mg.cell_of[k]] = saved[k];
