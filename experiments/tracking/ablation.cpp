@@ -53,38 +53,62 @@ void write_atomically(const std::string& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-// One (log, subset) pair on an already loaded log (`load_error` set when the
-// log could not be read: the pair is recorded as failed with it).
-json run_pair(const Options& o, const track::RunOptions& base, const std::string& log_file, const Log* log,
-              const std::string& load_error, std::size_t subset_index) {
-  const tracking::CueSet& cues = o.subsets[subset_index];
-  json r = {{"log", log_file}, {"cues", cues.name()}, {"family", "unknown"}};
-  try {
-    if (!log) throw InputError(log_file, "log", load_error);
-    track::RunOptions opt = base;
-    opt.tracker.cues = cues;
-    opt.match_radius_m = o.match_radius_m;
-    opt.swap_min_frames = o.swap_min_frames;
-    // One stream per (log, subset), whatever the thread count.
-    opt.tracker.seed = derive_seed(o.seed, fnv1a(log_file), subset_index);
-    if (auto it = log->info.attributes.find("family"); it != log->info.attributes.end()) r["family"] = it->second;
-    const track::RunMetrics m = track::run_log(*log, opt);
-    r["ok"] = true;
-    r["frames"] = m.frames;
-    r["table1"] = num(m.table1);
-    r["table1_frames"] = m.table1_frames;
-    r["mean_error_m"] = num(m.mean_error_m);
-    r["p95_error_m"] = num(m.p95_error_m);
-    r["within_0_3m"] = num(m.within);
-    r["swaps"] = m.swaps;
-    r["losses"] = m.losses;
-    r["recoveries"] = m.recoveries;
-    r["ms_per_frame"] = m.mean_times.total_ms();
-  } catch (const std::exception& e) {
-    r["ok"] = false;
-    r["error"] = e.what();
+// The tracker options of one (log, subset) pair: one random stream per pair,
+// whatever the thread count.
+track::RunOptions pair_options(const Options& o, const track::RunOptions& base, const std::string& log_file,
+                               std::size_t subset_index) {
+  track::RunOptions opt = base;
+  opt.tracker.cues = o.subsets[subset_index];
+  opt.match_radius_m = o.match_radius_m;
+  opt.swap_min_frames = o.swap_min_frames;
+  opt.tracker.seed = derive_seed(o.seed, fnv1a(log_file), subset_index);
+  return opt;
+}
+
+// The result file of one pair: its metrics, or the error that stopped it.
+json pair_result(const std::string& log_file, const tracking::CueSet& cues, const std::string& family,
+                 const track::RunOutcome& r) {
+  json j = {{"log", log_file}, {"cues", cues.name()}, {"family", family}};
+  if (!r.metrics) {
+    j["ok"] = false;
+    j["error"] = r.error;
+    return j;
   }
-  return r;
+  const track::RunMetrics& m = *r.metrics;
+  j["ok"] = true;
+  j["frames"] = m.frames;
+  j["table1"] = num(m.table1);
+  j["table1_frames"] = m.table1_frames;
+  j["mean_error_m"] = num(m.mean_error_m);
+  j["p95_error_m"] = num(m.p95_error_m);
+  j["within_0_3m"] = num(m.within);
+  j["swaps"] = m.swaps;
+  j["losses"] = m.losses;
+  j["recoveries"] = m.recoveries;
+  j["ms_per_frame"] = m.mean_times.total_ms();
+  return j;
+}
+
+// Every unfinished subset of one log in one pass over the log (each frame read
+// and decoded once); a log that cannot be read fails each of its pairs with
+// the reason.
+std::vector<json> run_log_subsets(const Options& o, const track::RunOptions& base, const std::string& log_file,
+                                  const std::vector<std::size_t>& subsets) {
+  std::vector<track::RunOptions> opts;
+  for (std::size_t s : subsets) opts.push_back(pair_options(o, base, log_file, s));
+  std::vector<track::RunOutcome> outcomes(subsets.size());
+  std::string family = "unknown";
+  try {
+    const auto src = io::open_log_hdf5((fs::path(o.logs_dir) / log_file).string());
+    if (auto it = src->info().attributes.find("family"); it != src->info().attributes.end()) family = it->second;
+    outcomes = track::run_source_together(*src, opts);
+  } catch (const std::exception& e) {
+    for (auto& r : outcomes) r = {std::nullopt, e.what()};
+  }
+  std::vector<json> out;
+  for (std::size_t k = 0; k < subsets.size(); ++k)
+    out.push_back(pair_result(log_file, o.subsets[subsets[k]], family, outcomes[k]));
+  return out;
 }
 }  // namespace
 
@@ -130,10 +154,10 @@ BatchStats run_batch(const Options& o) {
   }
   if (!o.model.empty()) base.model = std::make_shared<const BoostedModel>(load_model(o.model));
   fs::create_directories(fs::path(o.out_dir) / "results");
-  // Work items are logs, each with its unfinished subsets: a log is read
-  // once (not once per subset), and reading holds HDF5's global lock (the
-  // library serialises all calls), so per-pair reads would serialise the
-  // workers. Longest logs first (by file size) so that the last items are
+  // Work items are logs, each with its unfinished subsets, run together in
+  // one pass: a log is read and its frames decoded once, not once per subset
+  // (reading holds HDF5's global lock, and PNG decoding was ~45 % of the CPU
+  // with one decode per subset). Longest logs first (by file size) so that the last items are
   // short and both threads finish together.
   struct Item {
     std::size_t log;
@@ -170,17 +194,11 @@ BatchStats run_batch(const Options& o) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, o.threads))
   for (long k = 0; k < long(todo.size()); ++k) {
     const Item& item = todo[std::size_t(k)];
-    std::optional<Log> log;
-    std::string load_error;
-    try {
-      log = io::read_log_hdf5((fs::path(o.logs_dir) / logs[item.log]).string());
-    } catch (const std::exception& e) {
-      load_error = e.what();
-    }
-    for (std::size_t s : item.subsets) {
-      const json r = run_pair(o, base, logs[item.log], log ? &*log : nullptr, load_error, s);
+    const std::vector<json> results = run_log_subsets(o, base, logs[item.log], item.subsets);
+    for (std::size_t i = 0; i < item.subsets.size(); ++i) {
+      const json& r = results[i];
       try {
-        write_atomically(result_path(o.out_dir, logs[item.log], o.subsets[s]), r.dump(1) + "\n");
+        write_atomically(result_path(o.out_dir, logs[item.log], o.subsets[item.subsets[i]]), r.dump(1) + "\n");
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mu);
         std::cerr << "ablate: " << e.what() << "\n";

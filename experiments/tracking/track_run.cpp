@@ -65,53 +65,29 @@ Eigen::Vector2d initial_target(const Log& log, const RunOptions& opt) {
   return initial_target(log.scans[0], log.truth.empty() ? nullptr : &log.truth[0], opt, log.info.source_path);
 }
 
-RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecord>* records, const FrameCallback& cb) {
-  if (log.scans.size() < 2) throw InputError(log.info.source_path, "scan", "needs at least two scans");
-  const auto src = make_log_source(log);
-  return run_source(*src, opt, records, cb);
-}
+namespace {
 
-RunMetrics run_source(LogSource& src, const RunOptions& opt, std::vector<FrameRecord>* records, const FrameCallback& cb) {
-  const std::string& source = src.info().source_path;
-  if (src.size() < 2) throw InputError(source, "scan", "needs at least two scans");
-  std::shared_ptr<tracking::RegionScorer> scorer;
-  if (opt.tracker.cues.has(tracking::kH)) {
-    if (!opt.model) throw InputError("", "tracking.cues", "the H (HOG) cue needs a classifier model (--model)");
-    // Pyramid over the box heights of a person 0.8-10 m away (clipped to the frame).
-    scorer = std::make_shared<tracking::HogRegionScorer>(opt.model, tracking::parse_hog_path(opt.tracker.hog_path), 40, 480);
+// One tracker run over a log, fed frame by frame by its caller (which owns
+// the source and the decoded image), with the ablation's measures.
+class Run {
+ public:
+  Run(const RunOptions& opt, const std::optional<CameraModel>& camera, const std::string& source)
+      : opt_(opt), source_(source), tr_(opt.tracker, camera, make_scorer(opt)) {}
+
+  void start(const LogFrame& first, const cv::Mat* image) {
+    tr_.start(first.scan, image, initial_target(first.scan, first.truth ? &*first.truth : nullptr, opt_, source_));
   }
-  const std::optional<CameraModel> camera = src.camera();
-  tracking::Tracker tr(opt.tracker, camera, scorer);
 
-  // The latest camera frame at or before each scan, decoded once.
-  std::optional<double> decoded_stamp;
-  cv::Mat decoded;
-  auto image_for = [&](const LogFrame& f) -> const cv::Mat* {
-    if (!camera || !f.image) return nullptr;
-    if (decoded_stamp != f.image->stamp_s) {
-      decoded = decode_frame(*f.image, f.index);
-      decoded_stamp = f.image->stamp_s;
-    }
-    return &decoded;
-  };
-
-  LogFrame prev, cur;
-  if (!src.next(prev)) throw InputError(source, "scan", "needs at least two scans");
-  tr.start(prev.scan, image_for(prev), initial_target(prev.scan, prev.truth ? &*prev.truth : nullptr, opt, source));
-  RunMetrics m;
-  std::vector<double> errors;
-  int swap_run = 0;  // consecutive swapped frames (with truth in view)
-  tracking::CueTimes sum;
-  for (; src.next(cur); std::swap(prev, cur)) {
-    const std::size_t i = cur.index;
+  void step(const LogFrame& prev, const LogFrame& cur, const cv::Mat* image, std::vector<FrameRecord>* records,
+            const FrameCallback& cb) {
     const LaserScan& s = cur.scan;
     double dt = s.stamp_s - prev.scan.stamp_s;
     if (!(dt > 0) || !std::isfinite(dt) || dt > 5.0) dt = 0.1;  // bad stamps: assume 10 Hz
     std::optional<Pose2> ego;
     if (prev.odometry && cur.odometry) ego = prev.odometry->between(*cur.odometry);
-    const auto fr = tr.step(s, image_for(cur), ego ? &*ego : nullptr, dt);
+    const auto fr = tr_.step(s, image, ego ? &*ego : nullptr, dt);
     FrameRecord r;
-    r.index = i;
+    r.index = cur.index;
     r.stamp_s = s.stamp_s;
     r.estimate_m = fr.estimate_m;
     r.lost = fr.lost;
@@ -126,50 +102,157 @@ RunMetrics run_source(LogSource& src, const RunOptions& opt, std::vector<FrameRe
       r.error_m = (fr.estimate_m - r.truth_m).norm();
       r.other_in_view = tf.other_in_view;
       if (fr.best_point >= 0)
-        r.best_on_target = (fr.points[std::size_t(fr.best_point)].xy_m - r.truth_m).norm() <= opt.match_radius_m;
+        r.best_on_target = (fr.points[std::size_t(fr.best_point)].xy_m - r.truth_m).norm() <= opt_.match_radius_m;
       for (const auto& o : tf.others) {
         const double d = (fr.estimate_m - Eigen::Vector2d(o.x_m, o.y_m)).norm();
-        if (d <= opt.match_radius_m && r.error_m > opt.match_radius_m) r.swapped = true;
+        if (d <= opt_.match_radius_m && r.error_m > opt_.match_radius_m) r.swapped = true;
       }
-      errors.push_back(r.error_m);
+      errors_.push_back(r.error_m);
       if (r.other_in_view) {
-        ++m.table1_frames;
-        m.table1_hits += r.best_on_target ? 1 : 0;
+        ++m_.table1_frames;
+        m_.table1_hits += r.best_on_target ? 1 : 0;
       }
-      swap_run = r.swapped ? swap_run + 1 : 0;
-      if (swap_run == std::max(1, opt.swap_min_frames)) ++m.swaps;
+      swap_run_ = r.swapped ? swap_run_ + 1 : 0;
+      if (swap_run_ == std::max(1, opt_.swap_min_frames)) ++m_.swaps;
     }
-    sum.points_ms += fr.times.points_ms;
-    sum.L_ms += fr.times.L_ms;
-    sum.H_ms += fr.times.H_ms;
-    sum.C_ms += fr.times.C_ms;
-    sum.fusion_ms += fr.times.fusion_ms;
-    sum.filter_ms += fr.times.filter_ms;
-    ++m.frames;
-    if (cb) cb(s, fr, r, tr);
+    sum_.points_ms += fr.times.points_ms;
+    sum_.L_ms += fr.times.L_ms;
+    sum_.H_ms += fr.times.H_ms;
+    sum_.C_ms += fr.times.C_ms;
+    sum_.fusion_ms += fr.times.fusion_ms;
+    sum_.filter_ms += fr.times.filter_ms;
+    ++m_.frames;
+    if (cb) cb(s, fr, r, tr_);
     if (records) records->push_back(r);
   }
-  m.truth_frames = errors.size();
-  m.losses = tr.losses();
-  m.recoveries = tr.recoveries();
-  if (m.table1_frames > 0) m.table1 = double(m.table1_hits) / double(m.table1_frames);
-  if (!errors.empty()) {
-    double s = 0, within = 0;
-    for (double e : errors) {
-      s += e;
-      within += e <= opt.match_radius_m ? 1 : 0;
+
+  RunMetrics finish() const {
+    RunMetrics m = m_;
+    m.truth_frames = errors_.size();
+    m.losses = tr_.losses();
+    m.recoveries = tr_.recoveries();
+    if (m.table1_frames > 0) m.table1 = double(m.table1_hits) / double(m.table1_frames);
+    if (!errors_.empty()) {
+      double s = 0, within = 0;
+      for (double e : errors_) {
+        s += e;
+        within += e <= opt_.match_radius_m ? 1 : 0;
+      }
+      m.mean_error_m = s / double(errors_.size());
+      m.within = within / double(errors_.size());
+      std::vector<double> sorted = errors_;
+      std::sort(sorted.begin(), sorted.end());
+      // Nearest-rank 95th percentile.
+      const std::size_t k = std::size_t(std::ceil(0.95 * double(sorted.size()))) - 1;
+      m.p95_error_m = sorted[std::min(k, sorted.size() - 1)];
     }
-    m.mean_error_m = s / double(errors.size());
-    m.within = within / double(errors.size());
-    std::vector<double> sorted = errors;
-    std::sort(sorted.begin(), sorted.end());
-    // Nearest-rank 95th percentile.
-    const std::size_t k = std::size_t(std::ceil(0.95 * double(sorted.size()))) - 1;
-    m.p95_error_m = sorted[std::min(k, sorted.size() - 1)];
+    const double n = double(std::max<std::size_t>(1, m.frames));
+    m.mean_times = {sum_.points_ms / n, sum_.L_ms / n, sum_.H_ms / n, sum_.C_ms / n, sum_.fusion_ms / n, sum_.filter_ms / n};
+    return m;
   }
-  const double n = double(std::max<std::size_t>(1, m.frames));
-  m.mean_times = {sum.points_ms / n, sum.L_ms / n, sum.H_ms / n, sum.C_ms / n, sum.fusion_ms / n, sum.filter_ms / n};
-  return m;
+
+ private:
+  static std::shared_ptr<tracking::RegionScorer> make_scorer(const RunOptions& opt) {
+    if (!opt.tracker.cues.has(tracking::kH)) return nullptr;
+    if (!opt.model) throw InputError("", "tracking.cues", "the H (HOG) cue needs a classifier model (--model)");
+    // Pyramid over the box heights of a person 0.8-10 m away (clipped to the frame).
+    return std::make_shared<tracking::HogRegionScorer>(opt.model, tracking::parse_hog_path(opt.tracker.hog_path), 40, 480);
+  }
+
+  const RunOptions& opt_;
+  std::string source_;
+  tracking::Tracker tr_;
+  RunMetrics m_;
+  std::vector<double> errors_;
+  int swap_run_ = 0;  // consecutive swapped frames (with truth in view)
+  tracking::CueTimes sum_;
+};
+
+// The latest camera frame at or before each scan, decoded once and into the
+// same buffer each time (a fresh 640x480 image per frame cost page faults).
+class FrameImages {
+ public:
+  explicit FrameImages(bool camera) : camera_(camera) {}
+  const cv::Mat* operator()(const LogFrame& f) {
+    if (!camera_ || !f.image) return nullptr;
+    if (stamp_ != f.image->stamp_s) {
+      decode_frame_into(*f.image, f.index, image_);
+      stamp_ = f.image->stamp_s;
+    }
+    return &image_;
+  }
+
+ private:
+  bool camera_;
+  std::optional<double> stamp_;
+  cv::Mat image_;
+};
+
+}  // namespace
+
+void decode_frame_into(const CameraFrame& f, std::size_t index, cv::Mat& out) {
+  if (f.encoding == "bgr8" || f.encoding == "rgb8" || f.encoding == "mono8") {
+    out = decode_frame(f, index);
+    return;
+  }
+  if (f.data.empty()) throw InputError("", "camera frame " + std::to_string(index), "empty image");
+  cv::imdecode(f.data, cv::IMREAD_COLOR, &out);
+  if (out.empty()) throw InputError("", "camera frame " + std::to_string(index), "cannot decode " + f.encoding + " image");
+}
+
+RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecord>* records, const FrameCallback& cb) {
+  if (log.scans.size() < 2) throw InputError(log.info.source_path, "scan", "needs at least two scans");
+  const auto src = make_log_source(log);
+  return run_source(*src, opt, records, cb);
+}
+
+RunMetrics run_source(LogSource& src, const RunOptions& opt, std::vector<FrameRecord>* records, const FrameCallback& cb) {
+  const std::string& source = src.info().source_path;
+  if (src.size() < 2) throw InputError(source, "scan", "needs at least two scans");
+  const std::optional<CameraModel> camera = src.camera();
+  Run run(opt, camera, source);
+  FrameImages images(camera.has_value());
+  LogFrame prev, cur;
+  if (!src.next(prev)) throw InputError(source, "scan", "needs at least two scans");
+  run.start(prev, images(prev));
+  for (; src.next(cur); std::swap(prev, cur)) run.step(prev, cur, images(cur), records, cb);
+  return run.finish();
+}
+
+std::vector<RunOutcome> run_source_together(LogSource& src, const std::vector<RunOptions>& opts) {
+  const std::string& source = src.info().source_path;
+  std::vector<RunOutcome> out(opts.size());
+  if (src.size() < 2) throw InputError(source, "scan", "needs at least two scans");
+  const std::optional<CameraModel> camera = src.camera();
+  FrameImages images(camera.has_value());
+  LogFrame prev, cur;
+  if (!src.next(prev)) throw InputError(source, "scan", "needs at least two scans");
+  const cv::Mat* first = images(prev);
+  std::vector<std::unique_ptr<Run>> runs(opts.size());
+  // A run that fails (its options, its tracker) is recorded and dropped; the
+  // others go on. A frame that cannot be read or decoded fails them all, as
+  // it would each of them alone.
+  auto guarded = [&](std::size_t k, const auto& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      out[k].error = e.what();
+      runs[k].reset();
+    }
+  };
+  for (std::size_t k = 0; k < opts.size(); ++k)
+    guarded(k, [&] {
+      runs[k] = std::make_unique<Run>(opts[k], camera, source);
+      runs[k]->start(prev, first);
+    });
+  for (; src.next(cur); std::swap(prev, cur)) {
+    const cv::Mat* image = images(cur);
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (runs[k]) guarded(k, [&] { runs[k]->step(prev, cur, image, nullptr, {}); });
+  }
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (runs[k]) out[k].metrics = runs[k]->finish();
+  return out;
 }
 
 }  // namespace tagalong::track

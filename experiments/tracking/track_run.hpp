@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/log.hpp"
@@ -56,6 +57,8 @@ Eigen::Vector2d initial_target(const LaserScan& first, const TruthFrame* truth, 
 // The image of a frame as BGR (decoding JPEG/PNG, converting rgb8/mono8);
 // InputError naming the frame when it cannot be decoded.
 cv::Mat decode_frame(const CameraFrame& f, std::size_t index);
+// The same into `out`, reusing its buffer when the size and type match.
+void decode_frame_into(const CameraFrame& f, std::size_t index, cv::Mat& out);
 
 // Whether the target lies inside the scanner's angular range and maximum
 // range (occluded or not). Frames where it does not (e.g. behind the robot
@@ -75,6 +78,18 @@ RunMetrics run_source(LogSource& src, const RunOptions& opt, std::vector<FrameRe
                       const FrameCallback& cb = {});
 RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecord>* records = nullptr,
                    const FrameCallback& cb = {});
+
+// Several runs (the cue subsets of an ablation) stepped together in one pass
+// over the source, so that each camera frame is read and decoded once for all
+// of them: with one decode per run, PNG decoding was ~45 % of an ablation's
+// CPU. Each run's metrics equal run_source's with the same options. A run
+// that throws has its error in its slot and the others go on; a source that
+// cannot be read throws.
+struct RunOutcome {
+  std::optional<RunMetrics> metrics;  // empty when the run failed
+  std::string error;
+};
+std::vector<RunOutcome> run_source_together(LogSource& src, const std::vector<RunOptions>& opts);
 
 }  // namespace tagalong::track
 

@@ -83,3 +83,37 @@ TEST_CASE("Tracking streamed from the HDF5 file equals tracking the loaded log; 
   CHECK(mb.mean_error_m == ma.mean_error_m);
   CHECK(ma.mean_error_m < 0.3);
 }
+
+TEST_CASE("Runs stepped together over one pass of a log equal each run alone; a failing run leaves the others") {
+  test::TempDir tmp("track-together");
+  io::write_log_hdf5(synth::make_log(two_people(20)), tmp.file("walk.h5"));
+  std::vector<track::RunOptions> opts;
+  for (const char* cues : {"L", "C", "L+C", "L+H"}) {
+    track::RunOptions o = track::load_run_options("", "");
+    o.tracker.cues = tracking::CueSet::parse(cues);
+    o.tracker.seed = 11 + opts.size();
+    opts.push_back(o);
+  }
+  // No model: the L+H run cannot be built; its slot carries the reason.
+  const auto src = io::open_log(tmp.file("walk.h5"));
+  const auto together = track::run_source_together(*src, opts);
+  REQUIRE(together.size() == 4);
+  CHECK_FALSE(together[3].metrics);
+  CHECK(together[3].error.find("--model") != std::string::npos);
+  for (std::size_t k = 0; k < 3; ++k) {
+    REQUIRE(together[k].metrics);
+    const auto alone_src = io::open_log(tmp.file("walk.h5"));
+    const track::RunMetrics alone = track::run_source(*alone_src, opts[k]);
+    const track::RunMetrics& t = *together[k].metrics;
+    CHECK(t.frames == 19);
+    CHECK(t.frames == alone.frames);
+    CHECK(t.table1_frames == alone.table1_frames);
+    CHECK(t.table1_hits == alone.table1_hits);
+    CHECK(t.mean_error_m == alone.mean_error_m);  // bit for bit: the same computation
+    CHECK(t.p95_error_m == alone.p95_error_m);
+    CHECK(t.swaps == alone.swaps);
+    CHECK(t.losses == alone.losses);
+  }
+  // Different cue sets do differ (the test would not notice a shared tracker).
+  CHECK(together[0].metrics->mean_error_m != together[1].metrics->mean_error_m);
+}
