@@ -4,6 +4,7 @@
 // speed-up on 2 threads over 1; (3) integrated value vs single cues on the
 // Table 1 measure on scenes with distractors.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -25,7 +26,7 @@ using nlohmann::json;
 
 struct BenchCmd {
   std::string model, suite, out = "bench-tracker-out";
-  int frames = 100, logs = 100, scans = 20;
+  int frames = 100, logs = 100, scans = 20, repeats = 2;
   bool json = false, skip_ablation = false;
 };
 
@@ -141,20 +142,33 @@ int run_bench(const BenchCmd& c) {
     }
   }
   if (!c.skip_ablation) {
-    double secs[2] = {0, 0};
-    for (int t = 1; t <= 2; ++t) {
-      ablation::Options r = o;
-      r.out_dir = (fs::path(c.out) / ("ablation-" + std::to_string(t))).string();
-      fs::remove_all(r.out_dir);
-      r.threads = t;
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto st = ablation::run_batch(r);
-      secs[t - 1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (t == 1) std::cout << "(2) ablation: " << st.pairs << " pairs (" << o.subsets.size() << " subsets)\n";
+    // Repeats alternate 1 and 2 threads and the figure takes each one's
+    // fastest run: on a shared machine a single pair of runs moved by
+    // +-0.2x between consecutive idle runs.
+    std::vector<double> secs[2];
+    std::size_t pairs = 0;
+    for (int rep = 0; rep < std::max(1, c.repeats); ++rep)
+      for (int t = 1; t <= 2; ++t) {
+        ablation::Options r = o;
+        r.out_dir = (fs::path(c.out) / ("ablation-" + std::to_string(t))).string();
+        fs::remove_all(r.out_dir);
+        r.threads = t;
+        const auto t0 = std::chrono::steady_clock::now();
+        pairs = ablation::run_batch(r).pairs;
+        secs[t - 1].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+    const double best1 = *std::min_element(secs[0].begin(), secs[0].end());
+    const double best2 = *std::min_element(secs[1].begin(), secs[1].end());
+    std::cout << "(2) ablation: " << pairs << " pairs (" << o.subsets.size() << " subsets), " << secs[0].size()
+              << " runs per thread count, alternating\n| threads | seconds, each run | fastest |\n|---|---|---|\n";
+    for (int t = 0; t < 2; ++t) {
+      std::cout << "| " << t + 1 << " |";
+      for (double v : secs[t]) std::printf(" %.2f", v);
+      std::printf(" | %.2f |\n", t == 0 ? best1 : best2);
     }
-    std::printf("| threads | seconds |\n|---|---|\n| 1 | %.2f |\n| 2 | %.2f |\nspeed-up %.2fx (target >= 1.8x)\n\n",
-                secs[0], secs[1], secs[0] / secs[1]);
-    j["ablation"] = {{"seconds_1_thread", secs[0]}, {"seconds_2_threads", secs[1]}, {"speedup", secs[0] / secs[1]}};
+    std::printf("speed-up %.2fx (fastest vs fastest; target >= 1.8x)\n\n", best1 / best2);
+    j["ablation"] = {{"seconds_1_thread", best1}, {"seconds_2_threads", best2}, {"speedup", best1 / best2},
+                     {"runs_1_thread", secs[0]}, {"runs_2_threads", secs[1]}};
   }
   {
     ablation::Options r = o;
@@ -195,6 +209,9 @@ CommandRegistrar reg{"bench-tracker", "Tracker figures beside their baselines: f
                        sub.add_option("--frames", c->frames, "Frames timed in (1)")->capture_default_str();
                        sub.add_option("--logs", c->logs, "Synthetic logs for (2)-(3)")->capture_default_str();
                        sub.add_option("--scans", c->scans, "Scans per synthetic log")->capture_default_str();
+                       sub.add_option("--repeats", c->repeats, "Timed ablation runs per thread count in (2), alternating")
+                           ->capture_default_str()
+                           ->check(CLI::Range(1, 20));
                        sub.add_flag("--skip-ablation-timing", c->skip_ablation, "Skip (2)");
                        sub.add_flag("--json", c->json, "Also print JSON");
                        return [c] { return run_bench(*c); };
