@@ -235,7 +235,6 @@ struct MultigridCache : SolverCache {
   std::size_t goal = 0;
   std::vector<int> cell_of;       // unknown -> cell
   std::vector<int> index;         // cell -> unknown or -1
-  std::vector<std::array<int, 4>> nb_cell;  // per unknown: neighbour cells (+x,-x,+y,-y) or -1 off map
   std::vector<std::array<int, 4>> nb_pos;   // per unknown: nnz position of that neighbour or -1
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
@@ -251,10 +250,14 @@ struct MultigridCache : SolverCache {
   bool linear_mode = false;  // apply_a adds diag_shift (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
-  // BiCGStab's vectors and Newton's saved step, allocated once per map: fresh
-  // large allocations are fresh pages, and page faults cost more than the
-  // arithmetic on this kind of machine.
-  std::vector<double> r_, rhat_, p_, v_, ph_, s_, sh_, t_, saved;
+  // BiCGStab's vectors, allocated once per map: fresh large allocations are
+  // fresh pages, and page faults cost more than the arithmetic on this kind
+  // of machine (~3 ns a byte). So every vector that can share storage does:
+  // BiCGStab's shadow residual is rhs (r0 = rhs from delta = 0), its two
+  // preconditioned vectors are never live together (ph_ holds both), level
+  // 0's x and b are the caller's vectors swapped in (precondition), and
+  // Newton's undo copy lives in v_ (dead between two linear solves).
+  std::vector<double> r_, p_, v_, ph_, s_, t_;
   // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
   SetupScratch setup;
   std::vector<int> order, bucket_head, bucket_next, bucket_item;
@@ -281,7 +284,6 @@ struct MultigridCache : SolverCache {
     L.col.reserve(5 * std::size_t(n));  // a row is the diagonal and at most four neighbours
     L.ptr.assign(n + 1, 0);
     L.diag.resize(n);
-    nb_cell.resize(n);
     nb_pos.resize(n);
     L.bx.resize(n);
     L.by.resize(n);
@@ -294,11 +296,10 @@ struct MultigridCache : SolverCache {
       const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
       for (int q = 0; q < 4; ++q) {
         const int jx = ix + d[q][0], jy = iy + d[q][1];
-        nb_cell[k][q] = mask.in_bounds(jx, jy) ? jy * width + jx : -1;
         nb_pos[k][q] = -1;
-        if (nb_cell[k][q] >= 0 && index[nb_cell[k][q]] >= 0) {
+        if (mask.in_bounds(jx, jy) && index[jy * width + jx] >= 0) {
           nb_pos[k][q] = int(L.col.size());
-          L.col.push_back(index[nb_cell[k][q]]);
+          L.col.push_back(index[jy * width + jx]);
         }
       }
       L.ptr[k + 1] = int(L.col.size());
@@ -340,14 +341,13 @@ struct MultigridCache : SolverCache {
     // memory is page faults: ~10 us a page on this machine).
     for (std::size_t l = 0; l < levels.size(); ++l) {
       Level& lv = levels[l];
-      lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0);
-      if (l > 0) lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
+      if (l > 0) lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
     }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
     rhs.assign(n, 0.0);
     diag_shift.assign(n, 0.0);
-    for (auto* v : {&r_, &rhat_, &p_, &v_, &ph_, &s_, &sh_, &t_, &saved}) v->assign(n, 0.0);
+    for (auto* v : {&r_, &p_, &v_, &ph_, &s_, &t_}) v->assign(n, 0.0);
     if (trace_enabled()) {
       std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
                    tc - tb, thread_cpu_ms() - tc);
@@ -406,10 +406,14 @@ struct MultigridCache : SolverCache {
       return 0.0;
     }
     const int x = cell_of[k];
+    // Neighbour cells (+x, -x, +y, -y), -1 off the map.
+    const int ix = levels[0].bx[k], iy = levels[0].by[k];
+    const int nb_cell[4] = {ix + 1 < width ? x + 1 : -1, ix > 0 ? x - 1 : -1, iy + 1 < height ? x + width : -1,
+                            iy > 0 ? x - width : -1};
     double e[4], s = 0;
     bool exact = mant[x] == 0.0;
     for (int q = 0; q < 4 && !exact; ++q) {
-      const int n = nb_cell[k][q];
+      const int n = nb_cell[q];
       if (n < 0 || (mant[n] == 0.0 && expo[n] == 0)) {
         e[q] = 0.0;  // off the map or +inf
         continue;
@@ -422,7 +426,7 @@ struct MultigridCache : SolverCache {
       double un[4];
       double mu = kInf;
       for (int q = 0; q < 4; ++q) {
-        un[q] = nb_cell[k][q] >= 0 ? u[nb_cell[k][q]] : kInf;
+        un[q] = nb_cell[q] >= 0 ? u[nb_cell[q]] : kInf;
         mu = std::min(mu, un[q]);
       }
       s = 0;
@@ -433,7 +437,7 @@ struct MultigridCache : SolverCache {
     }
     const double inv = 1.0 / s;
     for (int q = 0; q < 4; ++q) {
-      const double v = nb_pos[k][q] >= 0 ? -e[q] * inv : 0.0;
+      const double v = fine[k].nb[q] != k ? -e[q] * inv : 0.0;
       fine_wd[k][q] = v;
       fine[k].w[q] = float(v);
     }
@@ -555,9 +559,10 @@ struct MultigridCache : SolverCache {
   // (vcycle(0) reads b without writing it and overwrites all of x).
   void precondition(std::vector<double>& in, std::vector<double>& out) {
     std::swap(levels[0].b, in);
-    vcycle(0);
-    std::swap(levels[0].b, in);
     std::swap(levels[0].x, out);
+    vcycle(0);
+    std::swap(levels[0].x, out);
+    std::swap(levels[0].b, in);
   }
 
   // The linear form of the equation at the current U0 (after evaluate(U0)):
@@ -597,8 +602,9 @@ struct MultigridCache : SolverCache {
   template <class Done>
   int solve_step(Done done, int max_it) {
     const int n = levels[0].n;
-    auto &r = r_, &rhat = rhat_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = sh_, &t = t_;
-    for (int i = 0; i < n; ++i) r[i] = rhat[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
+    auto &r = r_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = ph_, &t = t_;
+    const std::vector<double>& rhat = rhs;
+    for (int i = 0; i < n; ++i) r[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
     converged = true;
     if (done(r, delta)) return 0;
     converged = false;
@@ -705,7 +711,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
   long linear = 0;
   int steps = 0;
   double res = mg.evaluate(pot.u);
-  std::vector<double>& saved = mg.saved;
+  std::vector<double>& saved = mg.v_;  // dead between two linear solves
   bool accurate = false;  // after a rejected step: solve the next one to the full linear tolerance
   while (res > opts.residual_tol) {
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
@@ -759,7 +765,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
 // opts.linear_max_iterations, so that the caller can fall back to Newton.
 bool linear_rounds(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st, double& res) {
   constexpr int kMaxRounds = 3;  // one does it on every map measured; more means U0 was not good enough
-  std::vector<double>& saved = mg.saved;
+  std::vector<double>& saved = mg.v_;  // dead between two linear solves
   int rounds = 0;
   while (res > opts.residual_tol) {
     if (rounds >= kMaxRounds || !std::isfinite(res)) return false;
