@@ -93,10 +93,10 @@ int run(const Options& o) {
               << " threads for its F/J evaluation, the rest sequential; direct single-threaded\n\n"
               << "wall ms, then [process CPU ms]\n\n"
               << "| map | unknowns | multigrid ms [CPU] (Newton steps, BiCGStab its) | red-black GS ms [CPU] (sweeps) | speed-up "
-                 "vs GS | direct ms | speed-up vs direct | direct residual | max rel. diff MG vs direct (cells reachable "
+                 "vs GS | multigrid, buffers reused ms [CPU] | direct ms | speed-up vs direct | direct residual | max rel. diff MG vs direct (cells reachable "
                  "in one only) | re-solve ms [CPU] (Newton steps) | re-solve vs full (cells reachable in one only) | re-solve "
                  "path vs full-solve path, cells | plain SOR: U(start), descent | Laplace path |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& name : o.names) {
     const std::string path = (fs::path(dir) / (name + ".map")).string();
     const OccupancyGrid g = io::read_movingai_map(path);
@@ -166,11 +166,20 @@ int run(const Options& o) {
     // A 3x3 block in a one-cell corridor cuts the start off: no path in either field.
     const bool start_cut_off = !full2.reachable(start.x(), start.y());
     const double path_gap = path_distance(d_re.points, d_full.points);
+    // The first problem solved again into pot, whose buffers were built for
+    // it: what a running planner pays for a new goal (the first solve in a
+    // process above pays for its fresh pages too, ~3 ns a byte on this VM).
+    planning::SolveStats sb;
+    const double c_b = cpu_ms();
+    planning::solve_multigrid_into(mask, goal, po, pot, &sb);
+    const double reused_cpu_ms = cpu_ms() - c_b;
     const double speedup = sr.time_ms / sm.time_ms;
     nlohmann::json row = {{"map", name},
                           {"unknowns", sm.unknowns},
                           {"multigrid_ms", sm.time_ms},
                           {"multigrid_cpu_ms", mg_cpu_ms},
+                          {"multigrid_reused_ms", sb.time_ms},
+                          {"multigrid_reused_cpu_ms", reused_cpu_ms},
                           {"multigrid_residual", sm.residual},
                           {"multigrid_newton_steps", sm.iterations},
                           {"multigrid_linear_iterations", sm.linear_iterations},
@@ -202,7 +211,7 @@ int run(const Options& o) {
     std::cout << "| " << name << " | " << sm.unknowns << " | " << std::fixed << std::setprecision(1) << sm.time_ms << " ["
               << mg_cpu_ms << "] (" << sm.iterations << ", " << sm.linear_iterations << ") | " << sr.time_ms << " [" << ref_cpu_ms
               << "] (" << sr.iterations << (ref_converged ? "" : ", NOT converged") << ") | " << (ref_converged ? "" : ">= ")
-              << speedup << "x | " << sd.time_ms << " | " << sd.time_ms / sm.time_ms << "x | " << std::scientific
+              << speedup << "x | " << sb.time_ms << " [" << reused_cpu_ms << "] | " << sd.time_ms << " | " << sd.time_ms / sm.time_ms << "x | " << std::scientific
               << std::setprecision(1) << sd.residual << " | " << diff_direct.worst << " (" << diff_direct.support_mismatch << ")"
               << std::fixed << " | " << sw.time_ms << " [" << resolve_cpu_ms << "] (" << sw.iterations << ") | "
               << std::scientific << diff_resolve.worst << " (" << diff_resolve.support_mismatch << ") | ";

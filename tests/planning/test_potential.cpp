@@ -1,4 +1,7 @@
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <random>
 
 #include <doctest/doctest.h>
@@ -9,6 +12,20 @@
 
 using namespace tagalong;
 using namespace tagalong::planning;
+
+// Every heap allocation of this test program, counted (the replaceable global
+// operator new; the library's allocations come here too), so that a test can
+// assert that a step allocates nothing.
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 FreeMask all_free(int w, int h) {
@@ -379,5 +396,41 @@ TEST_CASE("multigrid: a kept cache reused for another map gives the same field b
   CHECK(st.residual <= 1e-6);
   bool same = false;
   CHECK(rel_diff(pot, solve_direct(s2, {21, 21}), same) < 1e-5);
+  CHECK(same);
+}
+
+TEST_CASE("multigrid: a planner's later solves reuse its buffers, and a re-solve allocates nothing") {
+  const Eigen::Vector2i goal{10, 10};
+  const FreeMask m = random_walls(90, 70, 0.25, 11, goal);
+  const PlanningOptions o;
+  LogPotential pot;
+  const long before_first = g_allocations.load();
+  solve_multigrid_into(m, goal, o, pot);  // the first solve allocates its buffers...
+  CHECK(g_allocations.load() > before_first);  // ...which the counter sees (the test can fail)
+  const std::vector<double> u_first = pot.u;
+  const double* storage = pot.u.data();
+  const long before_second = g_allocations.load();
+  solve_multigrid_into(m, goal, o, pot);  // same map size: its own buffers again
+  CHECK(g_allocations.load() == before_second);
+  CHECK(pot.u.data() == storage);
+  CHECK(pot.u == u_first);  // bit for bit: nothing of the first solve leaks in
+  // A copy shares the hierarchy: solving into the copy must leave the original's alone.
+  LogPotential copy = pot;
+  solve_multigrid_into(m, {80, 60}, o, copy);
+  CHECK(copy.solver_cache != pot.solver_cache);
+  // Re-solve after a new obstacle: no heap allocation, and the full solve's field.
+  FreeMask m2 = m;
+  std::vector<Eigen::Vector2i> added;
+  for (int y = 20; y < 23; ++y)
+    for (int x = 30; x < 33; ++x)
+      if (m2.is_free(x, y)) block(m2, x, y), added.emplace_back(x, y);
+  REQUIRE_FALSE(added.empty());
+  const long before_resolve = g_allocations.load();
+  const SolveStats st = resolve_multigrid(m2, added, o, pot);
+  CHECK(g_allocations.load() == before_resolve);
+  CHECK(st.solver == "multigrid_warm");
+  CHECK(st.residual <= o.residual_tol);
+  bool same = false;
+  CHECK(rel_diff(pot, solve_direct(m2, goal), same) < 1e-5);
   CHECK(same);
 }

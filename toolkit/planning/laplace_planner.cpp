@@ -47,7 +47,7 @@ PlanResult LaplacePlanner::plan(const Eigen::Vector2d& start_m, const Eigen::Vec
   SolveStats solve;
   if (!have_pot_ || pot_.goal != goal) {
     try {
-      pot_ = solve_potential(mask_, goal, opts_, &solve);
+      solve_potential_into(mask_, goal, opts_, pot_, &solve);  // reuses the previous goal's buffers
     } catch (const RuntimeError& e) {  // did not converge: a clean failure, not a wrong field
       have_pot_ = false;
       r.status = PlanStatus::SolverFailed;

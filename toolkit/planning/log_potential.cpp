@@ -37,6 +37,13 @@ double max_residual(const FreeMask& mask, const LogPotential& pot) {
 
 LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats) {
+  LogPotential pot;
+  solve_potential_into(mask, goal, opts, pot, stats);
+  return pot;
+}
+
+void solve_potential_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& out,
+                          SolveStats* stats) {
   switch (opts.solver) {
     case SolverKind::Direct: {
       // The LDL^T factor itself underflows in long corridors (fill entries
@@ -48,12 +55,13 @@ LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const P
         throw RuntimeError("planning: the direct solve reached residual " + std::to_string(st.residual) +
                            " only (its factor underflows on long corridors); use solver: multigrid");
       if (stats) *stats = st;
-      return pot;
+      out = std::move(pot);
+      return;
     }
-    case SolverKind::RedBlackSor: return solve_red_black_sor(mask, goal, opts, stats);
+    case SolverKind::RedBlackSor: out = solve_red_black_sor(mask, goal, opts, stats); return;
     case SolverKind::Multigrid: break;
   }
-  return solve_multigrid(mask, goal, opts, stats);
+  solve_multigrid_into(mask, goal, opts, out, stats);
 }
 
 SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
@@ -134,14 +142,18 @@ SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>
 }
 
 LogPotential goal_only_potential(const FreeMask& mask, Eigen::Vector2i goal) {
-  if (!mask.is_free(goal.x(), goal.y())) throw InputError("", "goal", "the goal is off the map or inside an obstacle");
   LogPotential pot;
+  reset_to_goal_only(mask, goal, pot);
+  return pot;
+}
+
+void reset_to_goal_only(const FreeMask& mask, Eigen::Vector2i goal, LogPotential& pot) {
+  if (!mask.is_free(goal.x(), goal.y())) throw InputError("", "goal", "the goal is off the map or inside an obstacle");
   pot.width = mask.width;
   pot.height = mask.height;
   pot.goal = goal;
   pot.u.assign(std::size_t(mask.width) * mask.height, kInf);
   pot.u[std::size_t(goal.y()) * mask.width + goal.x()] = 0;
-  return pot;
 }
 
 }  // namespace tagalong::planning

@@ -72,6 +72,8 @@ double max_residual(const FreeMask& mask, const LogPotential& pot);
 // All cells at +inf but the goal at 0; InputError if the goal is not free.
 // The starting state of every solver.
 LogPotential goal_only_potential(const FreeMask& mask, Eigen::Vector2i goal);
+// The same into `pot` (its vectors keep their capacity; its solver_cache is kept).
+void reset_to_goal_only(const FreeMask& mask, Eigen::Vector2i goal, LogPotential& pot);
 LogPotential solve_direct(const FreeMask& mask, Eigen::Vector2i goal, SolveStats* stats = nullptr);
 LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                                  SolveStats* stats = nullptr);
@@ -79,14 +81,23 @@ LogPotential solve_red_black_sor(const FreeMask& mask, Eigen::Vector2i goal, con
 // preconditioned linear solve per step (see log_potential_multigrid.cpp).
 LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats = nullptr);
+// The same into `pot`, reusing its storage and, when no copy of `pot` shares
+// it, its solver's buffers: a planner's later solves on a map of the same
+// size touch no fresh memory (on this kind of machine fresh pages cost more
+// than the arithmetic of a solve).
+void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& pot,
+                          SolveStats* stats = nullptr);
 LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats = nullptr);
+void solve_potential_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& pot,
+                          SolveStats* stats = nullptr);
 
 // Re-converges `pot` after `mask` gained blocked cells (`newly_blocked`), from
 // its previous values: cells are relaxed (log-space Gauss-Seidel) only where
 // their residual exceeds the tolerance, spreading outward from the change.
 // Falls back to a full solve when the change is not local (budget exceeded).
-// With the multigrid solver: Newton from the previous U on the kept hierarchy.
+// With the multigrid solver: Newton from the previous U on the kept hierarchy,
+// with no heap allocation when the hierarchy is kept (tested).
 SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
                              const PlanningOptions& opts, LogPotential& pot);
 // The work-list re-solve (the multigrid one when opts.solver is Multigrid).

@@ -22,8 +22,12 @@
 // to O(1) in U where psi spans thousands of orders of magnitude.
 //
 // Multigrid: aggregates are the 4-connected free components of each 2x2 block
-// (then of 2x2 blocks of aggregates, and so on), so one-cell walls and
-// corridors are respected at every level. The coarse operators are Galerkin
+// (then of 2x2 blocks of aggregates, and so on; 4x4 blocks where 2x2 ones
+// would not halve a level twice over, see build), so one-cell walls and
+// corridors are respected at every level. Why components and not the blocks
+// themselves (which would make the aggregates implicit in the coordinates):
+// measured on maze512-1-0, whole-block aggregates cross walls and Newton no
+// longer converges (its residual grows from 0.05 to 18 in 27 steps). The coarse operators are Galerkin
 // products R J P with piecewise-constant P and R = P^T: one O(nnz) scatter per
 // level and Newton step, through an index map built once per map. Piecewise
 // constants are the right coarse space in log space: J's rows sum to zero
@@ -128,14 +132,14 @@ struct SetupScratch {
 // Aggregates of `f` (components of each 2x2 block of its nodes) and the
 // coarse level's sparsity with the nnz map, into `c` (whose vectors are
 // reused: clear() and assign() keep their capacity).
-void coarsen(Level& f, Level& c, SetupScratch& sc) {
+void coarsen(Level& f, Level& c, SetupScratch& sc, int shift) {
   std::vector<int>& parent = sc.parent;
   parent.resize(f.n);
   std::iota(parent.begin(), parent.end(), 0);
   for (int i = 0; i < f.n; ++i)
     for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) {
       const int j = f.col[p];
-      if (j == i || (f.bx[i] >> 1) != (f.bx[j] >> 1) || (f.by[i] >> 1) != (f.by[j] >> 1)) continue;
+      if (j == i || (f.bx[i] >> shift) != (f.bx[j] >> shift) || (f.by[i] >> shift) != (f.by[j] >> shift)) continue;
       const int a = find_root(parent, i), b = find_root(parent, j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
@@ -150,8 +154,8 @@ void coarsen(Level& f, Level& c, SetupScratch& sc) {
     const int r = find_root(parent, i);
     if (id_of_root[r] < 0) {
       id_of_root[r] = c.n++;
-      c.bx.push_back(f.bx[i] >> 1);
-      c.by.push_back(f.by[i] >> 1);
+      c.bx.push_back(f.bx[i] >> shift);
+      c.by.push_back(f.by[i] >> shift);
     }
     f.agg[i] = id_of_root[r];
   }
@@ -243,6 +247,7 @@ struct MultigridCache : SolverCache {
   // diagonal): the Krylov product and the first Galerkin product use these,
   // so level 0 needs no CSR values.
   std::vector<std::array<double, 4>> fine_wd;
+  Eigen::MatrixXd coarse_dense;  // the coarsest level, kept so that a re-solve allocates nothing
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta, rhs, diag_shift;
   std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
@@ -262,6 +267,9 @@ struct MultigridCache : SolverCache {
   SetupScratch setup;
   std::vector<int> order, bucket_head, bucket_next, bucket_item;
   std::vector<double> tentative;
+  // resolve_multigrid's reachability search.
+  std::vector<std::uint8_t> reach;
+  std::vector<int> stack;
 
   void build(const FreeMask& mask, std::size_t goal_cell, const std::vector<int>& order) {
     const double ta = thread_cpu_ms();
@@ -317,10 +325,21 @@ struct MultigridCache : SolverCache {
     // Coarsen until a dense LU is cheap (every unknown is connected to the
     // goal, so growing blocks always end in a few nodes).
     constexpr int kCoarsest = 120;
+    // A K-cycle visits level l up to 2^l times, so a level that shrinks by
+    // only 2 (one-wide maze corridors: a 2x2 block holds one L-shaped piece)
+    // costs as much as the one above it, and the cycle is O(n log n). Such a
+    // level is aggregated from 4x4 blocks instead. Measured on maze512-1-0
+    // (--threads 1): BiCGStab its 3 -> 7 but full solve 223 -> 160 ms CPU,
+    // re-solve 121 -> 48 ms; rooms, random512, brc100d, Berlin (ratio >= 3.1
+    // everywhere) unchanged. 4x4 blocks on every level instead: rooms 6 -> 15
+    // Newton steps, random 12 -> 56 BiCGStab its.
+    constexpr double kMinCoarsening = 2.5;
     std::size_t count = 1;
     for (; levels[count - 1].n > kCoarsest && count < 40; ++count) {
       if (levels.size() <= count) levels.emplace_back();
-      coarsen(levels[count - 1], levels[count], setup);
+      coarsen(levels[count - 1], levels[count], setup, 1);
+      if (double(levels[count - 1].n) / levels[count].n < kMinCoarsening)
+        coarsen(levels[count - 1], levels[count], setup, 2);
     }
     levels.resize(count);
     for (std::size_t l = 1; l < levels.size(); ++l) {
@@ -348,6 +367,8 @@ struct MultigridCache : SolverCache {
     rhs.assign(n, 0.0);
     diag_shift.assign(n, 0.0);
     for (auto* v : {&r_, &p_, &v_, &ph_, &s_, &t_}) v->assign(n, 0.0);
+    reach.reserve(std::size_t(width) * height);  // untouched until a re-solve: no pages yet
+    stack.reserve(std::size_t(n) + 1);
     if (trace_enabled()) {
       std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
                    tc - tb, thread_cpu_ms() - tc);
@@ -482,7 +503,8 @@ struct MultigridCache : SolverCache {
           else lv.oval[o++] = float(lv.val[p]);
     }
     const Level& cl = levels.back();
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(cl.n, cl.n);
+    Eigen::MatrixXd& A = coarse_dense;
+    A.setZero(cl.n, cl.n);
     for (int i = 0; i < cl.n; ++i)
       for (int p = cl.ptr[i]; p < cl.ptr[i + 1]; ++p) A(i, cl.col[p]) = cl.val[p];
     coarse_lu.compute(A);
@@ -827,8 +849,20 @@ void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot
 
 LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats) {
+  LogPotential pot;
+  solve_multigrid_into(mask, goal, opts, pot, stats);
+  return pot;
+}
+
+void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& pot,
+                          SolveStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
-  LogPotential pot = goal_only_potential(mask, goal);
+  // pot's own hierarchy and buffers, unless a copy of pot shares them (then
+  // they stay that copy's and a pooled cache is taken).
+  std::shared_ptr<MultigridCache> mg = std::dynamic_pointer_cast<MultigridCache>(pot.solver_cache);
+  pot.solver_cache.reset();
+  if (!mg || mg.use_count() > 1) mg = take_cache();
+  reset_to_goal_only(mask, goal, pot);
   const int w = mask.width;
   const std::size_t gi = std::size_t(goal.y()) * w + goal.x();
   // Cells valued in order of increasing U (Dijkstra with lazy deletion): the
@@ -862,7 +896,6 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
     const double ubar = mu - std::log(s / k);  // log-mean-exp of the valued neighbours
     return ubar - log_ratio[m][k];
   };
-  const std::shared_ptr<MultigridCache> mg = take_cache();
   std::vector<int>& order = mg->order;
   order.clear();
   std::vector<double>& tentative = mg->tentative;
@@ -921,7 +954,6 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
   pot.solver_cache = mg;
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (stats) *stats = st;
-  return pot;
 }
 
 SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
@@ -932,7 +964,8 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
   const std::size_t gi = std::size_t(pot.goal.y()) * w + pot.goal.x();
   SolveStats st;
   if (!mg || mg->width != mask.width || mg->height != mask.height || mg->goal != gi) {
-    pot = solve_multigrid(mask, pot.goal, opts, &st);
+    mg.reset();
+    solve_multigrid_into(mask, pot.goal, opts, pot, &st);
     st.fell_back = true;
     st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return st;
@@ -942,8 +975,10 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
     if (mask.in_bounds(c.x(), c.y())) pot.u[std::size_t(c.y()) * w + c.x()] = kInf;
   // Reachability changes only if the new cells cut the map; a breadth-first
   // search over the still-active unknowns finds the cut-off ones.
-  std::vector<std::uint8_t> reach(pot.u.size(), 0);
-  std::vector<int> stack{int(gi)};
+  std::vector<std::uint8_t>& reach = mg->reach;
+  std::vector<int>& stack = mg->stack;
+  reach.assign(pot.u.size(), 0);
+  stack.assign(1, int(gi));
   reach[gi] = 1;
   while (!stack.empty()) {
     const int c = stack.back();
