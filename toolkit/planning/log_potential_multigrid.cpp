@@ -22,8 +22,12 @@
 // to O(1) in U where psi spans thousands of orders of magnitude.
 //
 // Multigrid: aggregates are the 4-connected free components of each 2x2 block
-// (then of 2x2 blocks of aggregates, and so on), so one-cell walls and
-// corridors are respected at every level. The coarse operators are Galerkin
+// (then of 2x2 blocks of aggregates, and so on; 4x4 blocks where 2x2 ones
+// would not halve a level twice over, see build), so one-cell walls and
+// corridors are respected at every level. Why components and not the blocks
+// themselves (which would make the aggregates implicit in the coordinates):
+// measured on maze512-1-0, whole-block aggregates cross walls and Newton no
+// longer converges (its residual grows from 0.05 to 18 in 27 steps). The coarse operators are Galerkin
 // products R J P with piecewise-constant P and R = P^T: one O(nnz) scatter per
 // level and Newton step, through an index map built once per map. Piecewise
 // constants are the right coarse space in log space: J's rows sum to zero
@@ -82,6 +86,12 @@ struct Level {
   int n = 0;
   std::vector<int> ptr, col, diag;  // CSR; diag[i] = position of (i, i)
   std::vector<double> val, inv_diag;
+  // Coarse levels as the cycle sees them: the off-diagonal entries in float
+  // (CSR without the diagonal, so the smoother has no branch per entry) and
+  // the diagonal in double. Level 0 uses MultigridCache::fine instead.
+  std::vector<int> optr, ocol;
+  std::vector<float> oval;
+  std::vector<double> dval;
   std::vector<int> agg;             // node -> node of the next level
   std::vector<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
   std::vector<int> bx, by;          // block coordinates at this level
@@ -122,14 +132,14 @@ struct SetupScratch {
 // Aggregates of `f` (components of each 2x2 block of its nodes) and the
 // coarse level's sparsity with the nnz map, into `c` (whose vectors are
 // reused: clear() and assign() keep their capacity).
-void coarsen(Level& f, Level& c, SetupScratch& sc) {
+void coarsen(Level& f, Level& c, SetupScratch& sc, int shift) {
   std::vector<int>& parent = sc.parent;
   parent.resize(f.n);
   std::iota(parent.begin(), parent.end(), 0);
   for (int i = 0; i < f.n; ++i)
     for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) {
       const int j = f.col[p];
-      if (j == i || (f.bx[i] >> 1) != (f.bx[j] >> 1) || (f.by[i] >> 1) != (f.by[j] >> 1)) continue;
+      if (j == i || (f.bx[i] >> shift) != (f.bx[j] >> shift) || (f.by[i] >> shift) != (f.by[j] >> shift)) continue;
       const int a = find_root(parent, i), b = find_root(parent, j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
@@ -144,8 +154,8 @@ void coarsen(Level& f, Level& c, SetupScratch& sc) {
     const int r = find_root(parent, i);
     if (id_of_root[r] < 0) {
       id_of_root[r] = c.n++;
-      c.bx.push_back(f.bx[i] >> 1);
-      c.by.push_back(f.by[i] >> 1);
+      c.bx.push_back(f.bx[i] >> shift);
+      c.by.push_back(f.by[i] >> shift);
     }
     f.agg[i] = id_of_root[r];
   }
@@ -183,20 +193,20 @@ void coarsen(Level& f, Level& c, SetupScratch& sc) {
   c.val.assign(c.col.size(), 0.0);
 }
 
+// Coarse levels (l >= 1) only: they use the float off-diagonal copy.
 void gauss_seidel(Level& L, bool forward) {
   for (int k = 0; k < L.n; ++k) {
     const int i = forward ? k : L.n - 1 - k;
     double s = L.b[i];
-    for (int p = L.ptr[i]; p < L.ptr[i + 1]; ++p)
-      if (p != L.diag[i]) s -= L.val[p] * L.x[L.col[p]];
+    for (int p = L.optr[i]; p < L.optr[i + 1]; ++p) s -= double(L.oval[p]) * L.x[L.ocol[p]];
     L.x[i] = s * L.inv_diag[i];
   }
 }
 
 void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
   for (int i = 0; i < L.n; ++i) {
-    double s = 0;
-    for (int p = L.ptr[i]; p < L.ptr[i + 1]; ++p) s += L.val[p] * x[L.col[p]];
+    double s = L.dval[i] * x[i];
+    for (int p = L.optr[i]; p < L.optr[i + 1]; ++p) s += double(L.oval[p]) * x[L.ocol[p]];
     y[i] = s;
   }
 }
@@ -229,11 +239,15 @@ struct MultigridCache : SolverCache {
   std::size_t goal = 0;
   std::vector<int> cell_of;       // unknown -> cell
   std::vector<int> index;         // cell -> unknown or -1
-  std::vector<std::array<int, 4>> nb_cell;  // per unknown: neighbour cells (+x,-x,+y,-y) or -1 off map
   std::vector<std::array<int, 4>> nb_pos;   // per unknown: nnz position of that neighbour or -1
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
   std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
+  // Level 0's off-diagonal entries in double (same neighbours as `fine`, unit
+  // diagonal): the Krylov product and the first Galerkin product use these,
+  // so level 0 needs no CSR values.
+  std::vector<std::array<double, 4>> fine_wd;
+  Eigen::MatrixXd coarse_dense;  // the coarsest level, kept so that a re-solve allocates nothing
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta, rhs, diag_shift;
   std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
@@ -241,14 +255,21 @@ struct MultigridCache : SolverCache {
   bool linear_mode = false;  // apply_a adds diag_shift (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
-  // BiCGStab's vectors and Newton's saved step, allocated once per map: fresh
-  // large allocations are fresh pages, and page faults cost more than the
-  // arithmetic on this kind of machine.
-  std::vector<double> r_, rhat_, p_, v_, ph_, s_, sh_, t_, saved;
+  // BiCGStab's vectors, allocated once per map: fresh large allocations are
+  // fresh pages, and page faults cost more than the arithmetic on this kind
+  // of machine (~3 ns a byte). So every vector that can share storage does:
+  // BiCGStab's shadow residual is rhs (r0 = rhs from delta = 0), its two
+  // preconditioned vectors are never live together (ph_ holds both), level
+  // 0's x and b are the caller's vectors swapped in (precondition), and
+  // Newton's undo copy lives in v_ (dead between two linear solves).
+  std::vector<double> r_, p_, v_, ph_, s_, t_;
   // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
   SetupScratch setup;
   std::vector<int> order, bucket_head, bucket_next, bucket_item;
   std::vector<double> tentative;
+  // resolve_multigrid's reachability search.
+  std::vector<std::uint8_t> reach;
+  std::vector<int> stack;
 
   void build(const FreeMask& mask, std::size_t goal_cell, const std::vector<int>& order) {
     const double ta = thread_cpu_ms();
@@ -271,7 +292,6 @@ struct MultigridCache : SolverCache {
     L.col.reserve(5 * std::size_t(n));  // a row is the diagonal and at most four neighbours
     L.ptr.assign(n + 1, 0);
     L.diag.resize(n);
-    nb_cell.resize(n);
     nb_pos.resize(n);
     L.bx.resize(n);
     L.by.resize(n);
@@ -284,17 +304,17 @@ struct MultigridCache : SolverCache {
       const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
       for (int q = 0; q < 4; ++q) {
         const int jx = ix + d[q][0], jy = iy + d[q][1];
-        nb_cell[k][q] = mask.in_bounds(jx, jy) ? jy * width + jx : -1;
         nb_pos[k][q] = -1;
-        if (nb_cell[k][q] >= 0 && index[nb_cell[k][q]] >= 0) {
+        if (mask.in_bounds(jx, jy) && index[jy * width + jx] >= 0) {
           nb_pos[k][q] = int(L.col.size());
-          L.col.push_back(index[nb_cell[k][q]]);
+          L.col.push_back(index[jy * width + jx]);
         }
       }
       L.ptr[k + 1] = int(L.col.size());
     }
-    L.val.assign(L.col.size(), 0.0);
+    L.val.clear();  // level 0's values live in fine / fine_wd
     fine.resize(n);
+    fine_wd.assign(n, {0.0, 0.0, 0.0, 0.0});
     for (int k = 0; k < n; ++k)
       for (int q = 0; q < 4; ++q) {
         fine[k].nb[q] = nb_pos[k][q] >= 0 ? L.col[nb_pos[k][q]] : k;
@@ -305,25 +325,50 @@ struct MultigridCache : SolverCache {
     // Coarsen until a dense LU is cheap (every unknown is connected to the
     // goal, so growing blocks always end in a few nodes).
     constexpr int kCoarsest = 120;
+    // A K-cycle visits level l up to 2^l times, so a level that shrinks by
+    // only 2 (one-wide maze corridors: a 2x2 block holds one L-shaped piece)
+    // costs as much as the one above it, and the cycle is O(n log n). Such a
+    // level is aggregated from 4x4 blocks instead. Measured on maze512-1-0
+    // (--threads 1): BiCGStab its 3 -> 7 but full solve 223 -> 160 ms CPU,
+    // re-solve 121 -> 48 ms; rooms, random512, brc100d, Berlin (ratio >= 3.1
+    // everywhere) unchanged. 4x4 blocks on every level instead: rooms 6 -> 15
+    // Newton steps, random 12 -> 56 BiCGStab its.
+    constexpr double kMinCoarsening = 2.5;
     std::size_t count = 1;
     for (; levels[count - 1].n > kCoarsest && count < 40; ++count) {
       if (levels.size() <= count) levels.emplace_back();
-      coarsen(levels[count - 1], levels[count], setup);
+      coarsen(levels[count - 1], levels[count], setup, 1);
+      if (double(levels[count - 1].n) / levels[count].n < kMinCoarsening)
+        coarsen(levels[count - 1], levels[count], setup, 2);
     }
     levels.resize(count);
+    for (std::size_t l = 1; l < levels.size(); ++l) {
+      Level& lv = levels[l];
+      lv.optr.assign(lv.n + 1, 0);
+      lv.ocol.clear();
+      lv.ocol.reserve(lv.col.size() - lv.n);
+      for (int i = 0; i < lv.n; ++i) {
+        for (int p = lv.ptr[i]; p < lv.ptr[i + 1]; ++p)
+          if (p != lv.diag[i]) lv.ocol.push_back(lv.col[p]);
+        lv.optr[i + 1] = int(lv.ocol.size());
+      }
+      lv.oval.assign(lv.ocol.size(), 0.0f);
+      lv.dval.assign(lv.n, 0.0);
+    }
     const double tc = thread_cpu_ms();
     // The K-cycle's vectors are needed on the coarse levels only (fresh
     // memory is page faults: ~10 us a page on this machine).
     for (std::size_t l = 0; l < levels.size(); ++l) {
       Level& lv = levels[l];
-      lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0);
-      if (l > 0) lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
+      if (l > 0) lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
     }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
     rhs.assign(n, 0.0);
     diag_shift.assign(n, 0.0);
-    for (auto* v : {&r_, &rhat_, &p_, &v_, &ph_, &s_, &sh_, &t_, &saved}) v->assign(n, 0.0);
+    for (auto* v : {&r_, &p_, &v_, &ph_, &s_, &t_}) v->assign(n, 0.0);
+    reach.reserve(std::size_t(width) * height);  // untouched until a re-solve: no pages yet
+    stack.reserve(std::size_t(n) + 1);
     if (trace_enabled()) {
       std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
                    tc - tb, thread_cpu_ms() - tc);
@@ -376,21 +421,20 @@ struct MultigridCache : SolverCache {
   }
 
   double evaluate_row(const std::vector<double>& u, int k) {
-    Level& L = levels[0];
-    L.val[L.diag[k]] = 1.0;
     if (!active[k]) {
-      for (int q = 0; q < 4; ++q) {
-        if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = 0.0;
-        fine[k].w[q] = 0.0f;
-      }
+      for (int q = 0; q < 4; ++q) fine_wd[k][q] = 0.0, fine[k].w[q] = 0.0f;
       F[k] = 0;
       return 0.0;
     }
     const int x = cell_of[k];
+    // Neighbour cells (+x, -x, +y, -y), -1 off the map.
+    const int ix = levels[0].bx[k], iy = levels[0].by[k];
+    const int nb_cell[4] = {ix + 1 < width ? x + 1 : -1, ix > 0 ? x - 1 : -1, iy + 1 < height ? x + width : -1,
+                            iy > 0 ? x - width : -1};
     double e[4], s = 0;
     bool exact = mant[x] == 0.0;
     for (int q = 0; q < 4 && !exact; ++q) {
-      const int n = nb_cell[k][q];
+      const int n = nb_cell[q];
       if (n < 0 || (mant[n] == 0.0 && expo[n] == 0)) {
         e[q] = 0.0;  // off the map or +inf
         continue;
@@ -403,7 +447,7 @@ struct MultigridCache : SolverCache {
       double un[4];
       double mu = kInf;
       for (int q = 0; q < 4; ++q) {
-        un[q] = nb_cell[k][q] >= 0 ? u[nb_cell[k][q]] : kInf;
+        un[q] = nb_cell[q] >= 0 ? u[nb_cell[q]] : kInf;
         mu = std::min(mu, un[q]);
       }
       s = 0;
@@ -414,8 +458,8 @@ struct MultigridCache : SolverCache {
     }
     const double inv = 1.0 / s;
     for (int q = 0; q < 4; ++q) {
-      const double v = nb_pos[k][q] >= 0 ? -e[q] * inv : 0.0;
-      if (nb_pos[k][q] >= 0) L.val[nb_pos[k][q]] = v;
+      const double v = fine[k].nb[q] != k ? -e[q] * inv : 0.0;
+      fine_wd[k][q] = v;
       fine[k].w[q] = float(v);
     }
     return std::abs(F[k]);
@@ -436,19 +480,31 @@ struct MultigridCache : SolverCache {
     for (std::size_t l = 0; l + 1 < levels.size(); ++l) {
       Level &f = levels[l], &c = levels[l + 1];
       std::fill(c.val.begin(), c.val.end(), 0.0);
-      for (int i = 0; i < f.n; ++i) {
-        if (l == 0 && !active[i]) continue;  // identity rows would fake a sink on the coarse level
-        for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) c.val[f.cmap[p]] += f.val[p];
+      if (l == 0) {
+        for (int i = 0; i < f.n; ++i) {
+          if (!active[i]) continue;  // identity rows would fake a sink on the coarse level
+          c.val[f.cmap[f.diag[i]]] += 1.0;
+          for (int q = 0; q < 4; ++q)
+            if (nb_pos[i][q] >= 0) c.val[f.cmap[nb_pos[i][q]]] += fine_wd[i][q];
+        }
+      } else {
+        for (int i = 0; i < f.n; ++i)
+          for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) c.val[f.cmap[p]] += f.val[p];
       }
       for (int I = 0; I < c.n; ++I)
         if (c.val[c.diag[I]] == 0.0) c.val[c.diag[I]] = 1.0;  // an aggregate of blocked cells only
     }
-    for (auto& lv : levels) {
+    for (std::size_t l = 1; l < levels.size(); ++l) {
+      Level& lv = levels[l];
       lv.inv_diag.resize(lv.n);
-      for (int i = 0; i < lv.n; ++i) lv.inv_diag[i] = 1.0 / lv.val[lv.diag[i]];
+      for (int i = 0, o = 0; i < lv.n; ++i)
+        for (int p = lv.ptr[i]; p < lv.ptr[i + 1]; ++p)
+          if (p == lv.diag[i]) lv.dval[i] = lv.val[p], lv.inv_diag[i] = 1.0 / lv.val[p];
+          else lv.oval[o++] = float(lv.val[p]);
     }
     const Level& cl = levels.back();
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(cl.n, cl.n);
+    Eigen::MatrixXd& A = coarse_dense;
+    A.setZero(cl.n, cl.n);
     for (int i = 0; i < cl.n; ++i)
       for (int p = cl.ptr[i]; p < cl.ptr[i + 1]; ++p) A(i, cl.col[p]) = cl.val[p];
     coarse_lu.compute(A);
@@ -525,9 +581,10 @@ struct MultigridCache : SolverCache {
   // (vcycle(0) reads b without writing it and overwrites all of x).
   void precondition(std::vector<double>& in, std::vector<double>& out) {
     std::swap(levels[0].b, in);
-    vcycle(0);
-    std::swap(levels[0].b, in);
     std::swap(levels[0].x, out);
+    vcycle(0);
+    std::swap(levels[0].x, out);
+    std::swap(levels[0].b, in);
   }
 
   // The linear form of the equation at the current U0 (after evaluate(U0)):
@@ -552,9 +609,14 @@ struct MultigridCache : SolverCache {
     }
   }
   void apply_a(const std::vector<double>& x, std::vector<double>& y) const {
-    spmv(levels[0], x, y);
+    const int n = levels[0].n;
+    for (int k = 0; k < n; ++k) {
+      const int* nb = fine[k].nb;
+      const double* w = fine_wd[k].data();
+      y[k] = x[k] + (w[0] * x[nb[0]] + w[1] * x[nb[1]]) + (w[2] * x[nb[2]] + w[3] * x[nb[3]]);
+    }
     if (linear_mode)
-      for (int k = 0; k < levels[0].n; ++k) y[k] += diag_shift[k] * x[k];
+      for (int k = 0; k < n; ++k) y[k] += diag_shift[k] * x[k];
   }
 
   // BiCGStab, right preconditioned, for A delta = rhs from delta = 0, until
@@ -562,8 +624,9 @@ struct MultigridCache : SolverCache {
   template <class Done>
   int solve_step(Done done, int max_it) {
     const int n = levels[0].n;
-    auto &r = r_, &rhat = rhat_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = sh_, &t = t_;
-    for (int i = 0; i < n; ++i) r[i] = rhat[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
+    auto &r = r_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = ph_, &t = t_;
+    const std::vector<double>& rhat = rhs;
+    for (int i = 0; i < n; ++i) r[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
     converged = true;
     if (done(r, delta)) return 0;
     converged = false;
@@ -670,13 +733,15 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
   long linear = 0;
   int steps = 0;
   double res = mg.evaluate(pot.u);
-  std::vector<double>& saved = mg.saved;
+  std::vector<double>& saved = mg.v_;  // dead between two linear solves
   bool accurate = false;  // after a rejected step: solve the next one to the full linear tolerance
   while (res > opts.residual_tol) {
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
       throw RuntimeError("planning: multigrid Newton did not reach residual " + std::to_string(opts.residual_tol) +
                          " in " + std::to_string(steps) + " steps (at " + std::to_string(res) + ")");
+    const double tg0 = thread_cpu_ms();
     mg.galerkin();
+    const double tg1 = thread_cpu_ms();
     // Inexact Newton: far from the solution the linearisation, not the
     // linear solve, limits the step, so the linear tolerance follows the
     // residual (Eisenstat and Walker's idea, in its simplest form). A loose
@@ -684,7 +749,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.5 * res, opts.newton_linear_rel, 0.5);
     const int its = mg.newton_step(rel, accurate ? 300 : std::max(1, opts.newton_linear_iterations));
     linear += its;
-    if (trace_enabled()) std::fprintf(stderr, "multigrid: Newton step %d from residual %.3g, %d BiCGStab its\n", steps, res, its);
+    if (trace_enabled()) std::fprintf(stderr, "multigrid: Newton step %d from residual %.3g, %d BiCGStab its (CPU ms: galerkin %.1f, BiCGStab %.1f)\n", steps, res, its, tg1 - tg0, thread_cpu_ms() - tg1);
     for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
       if (mg.active[k]) {
         double& u = pot.u[mg.cell_of[k]];
@@ -692,7 +757,9 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
         u = std::max(0.0, u + mg.delta[k]);  // psi <= 1 (maximum principle)
       }
     ++steps;
+    const double te0 = thread_cpu_ms();
     const double res_new = mg.evaluate(pot.u);
+    if (trace_enabled()) std::fprintf(stderr, "multigrid: evaluate %.1f ms CPU (this thread)\n", thread_cpu_ms() - te0);
     if (!accurate && !(res_new <= 10 * res + 1)) {
       for (std::size_t k = 0; k < mg.cell_of.size(); ++k)
         if (mg.active[k]) pot.u[mg.cell_of[k]] = saved[k];
@@ -720,7 +787,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
 // opts.linear_max_iterations, so that the caller can fall back to Newton.
 bool linear_rounds(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st, double& res) {
   constexpr int kMaxRounds = 3;  // one does it on every map measured; more means U0 was not good enough
-  std::vector<double>& saved = mg.saved;
+  std::vector<double>& saved = mg.v_;  // dead between two linear solves
   int rounds = 0;
   while (res > opts.residual_tol) {
     if (rounds >= kMaxRounds || !std::isfinite(res)) return false;
@@ -782,8 +849,20 @@ void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot
 
 LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats) {
+  LogPotential pot;
+  solve_multigrid_into(mask, goal, opts, pot, stats);
+  return pot;
+}
+
+void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& pot,
+                          SolveStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
-  LogPotential pot = goal_only_potential(mask, goal);
+  // pot's own hierarchy and buffers, unless a copy of pot shares them (then
+  // they stay that copy's and a pooled cache is taken).
+  std::shared_ptr<MultigridCache> mg = std::dynamic_pointer_cast<MultigridCache>(pot.solver_cache);
+  pot.solver_cache.reset();
+  if (!mg || mg.use_count() > 1) mg = take_cache();
+  reset_to_goal_only(mask, goal, pot);
   const int w = mask.width;
   const std::size_t gi = std::size_t(goal.y()) * w + goal.x();
   // Cells valued in order of increasing U (Dijkstra with lazy deletion): the
@@ -817,7 +896,6 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
     const double ubar = mu - std::log(s / k);  // log-mean-exp of the valued neighbours
     return ubar - log_ratio[m][k];
   };
-  const std::shared_ptr<MultigridCache> mg = take_cache();
   std::vector<int>& order = mg->order;
   order.clear();
   std::vector<double>& tentative = mg->tentative;
@@ -876,7 +954,6 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
   pot.solver_cache = mg;
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (stats) *stats = st;
-  return pot;
 }
 
 SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
@@ -887,7 +964,8 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
   const std::size_t gi = std::size_t(pot.goal.y()) * w + pot.goal.x();
   SolveStats st;
   if (!mg || mg->width != mask.width || mg->height != mask.height || mg->goal != gi) {
-    pot = solve_multigrid(mask, pot.goal, opts, &st);
+    mg.reset();
+    solve_multigrid_into(mask, pot.goal, opts, pot, &st);
     st.fell_back = true;
     st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return st;
@@ -897,8 +975,10 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
     if (mask.in_bounds(c.x(), c.y())) pot.u[std::size_t(c.y()) * w + c.x()] = kInf;
   // Reachability changes only if the new cells cut the map; a breadth-first
   // search over the still-active unknowns finds the cut-off ones.
-  std::vector<std::uint8_t> reach(pot.u.size(), 0);
-  std::vector<int> stack{int(gi)};
+  std::vector<std::uint8_t>& reach = mg->reach;
+  std::vector<int>& stack = mg->stack;
+  reach.assign(pot.u.size(), 0);
+  stack.assign(1, int(gi));
   reach[gi] = 1;
   while (!stack.empty()) {
     const int c = stack.back();
