@@ -112,37 +112,78 @@ TEST_CASE("Each leg template is the best match for a leg pair drawn in its own s
   CHECK(mp.score(wall, p).S == doctest::Approx(m.score(wall, p).S));
 }
 
+namespace {
+// One template (a single leg) at U = 2 m; a 181-beam scan showing exactly
+// that leg at the centre beam, every other beam at `background_m`.
+struct OneLeg {
+  static constexpr double kU = 2.0;
+  LaserOptions opt = [] {
+    LaserOptions o;
+    o.per_beam_score = false;
+    o.templates = {{"one", {{0.0, 0.0}}}};
+    return o;
+  }();
+  LegTemplateMatcher m{opt, kInc, 10.0};
+  int c = 181 / 2;
+  int A = m.half_width_beams(kU);
+  std::vector<float> T = m.sampled(0, kU);
+  LaserScan scan;
+  RepresentativePoint p;
+  explicit OneLeg(float background_m) : scan(flat_scan(181, background_m)) {
+    for (int k = -A; k <= A; ++k)
+      if (T[std::size_t(k + A)] < opt.t_max_mm) scan.ranges_m[std::size_t(c + k)] = float(kU + T[std::size_t(k + A)] / 1000.0);
+    scan.sanitize();
+    p.beam = std::size_t(c);
+    p.range_m = kU;
+  }
+};
+}  // namespace
+
 TEST_CASE("Eq. 5-6: a beam nearer than U costs T_max, no more, like an empty beam") {
   // One template (a single leg), background at 5 m (beyond T_max). The
   // window's beams off the leg match the template's T_max exactly; putting an
   // object 1 m nearer than U on n of them adds exactly n T_max to S: their
   // difference D - U = -1000 mm reads as 0 (clipped to [0, T_max]), the
   // template says T_max there. A clip at -T_max would have added 2 n T_max.
-  LaserOptions opt;
-  opt.per_beam_score = false;
-  opt.templates = {{"one", {{0.0, 0.0}}}};
-  const double U = 2.0;
-  const int beams = 181, c = beams / 2;
-  const LegTemplateMatcher m(opt, kInc, 10.0);
-  const int A = m.half_width_beams(U);
-  const auto& T = m.sampled(0, U);
-  LaserScan s = flat_scan(beams, 5.0f);
-  for (int k = -A; k <= A; ++k)
-    if (T[std::size_t(k + A)] < opt.t_max_mm) s.ranges_m[std::size_t(c + k)] = float(U + T[std::size_t(k + A)] / 1000.0);
-  s.sanitize();
-  RepresentativePoint p;
-  p.beam = std::size_t(c);
-  p.range_m = U;
+  const OneLeg t(5.0f);
+  const LaserOptions& opt = t.opt;
+  const LegTemplateMatcher& m = t.m;
+  const int A = t.A, c = t.c;
+  const auto& T = t.T;
+  LaserScan s = t.scan;
+  const RepresentativePoint& p = t.p;
   const LegScore clean = m.score(s, p);
   CHECK(clean.S < 0.5);  // float rounding of the drawn ranges only
   CHECK(clean.L == doctest::Approx(2.0 * A * opt.t_max_mm - clean.S));
   // The outermost 4 beams on one side carry the nearer object.
   REQUIRE(T[0] == doctest::Approx(opt.t_max_mm));
-  for (int k = 0; k < 4; ++k) s.ranges_m[std::size_t(c - A + k)] = float(U - 1.0);
+  for (int k = 0; k < 4; ++k) s.ranges_m[std::size_t(c - A + k)] = float(OneLeg::kU - 1.0);
   s.sanitize();
   const LegScore near = m.score(s, p);
   CHECK(near.S - clean.S == doctest::Approx(4 * opt.t_max_mm));
   CHECK(near.L == doctest::Approx(clean.L - 4 * opt.t_max_mm));
+}
+
+TEST_CASE("Background beams: a return behind the legs costs background_mm minus its depth, none from there on") {
+  // One single-leg template at U = 2 m; the window's beams off the leg see a
+  // wall 0.35 m behind U (D - U = 350 mm). As printed (background = T_max =
+  // 700) each such beam costs 700 - 350 = 350 mm; with background_mm 300 it
+  // is empty (0); with 500, 150 mm.
+  const OneLeg t(float(OneLeg::kU + 0.35));
+  LaserOptions opt = t.opt;
+  const RepresentativePoint& p = t.p;
+  const LaserScan& s = t.scan;
+  int off_leg = 0;
+  for (float v : t.T) off_leg += v >= opt.t_max_mm - 0.5 ? 1 : 0;
+  REQUIRE(off_leg > 0);
+  const double printed = t.m.score(s, p).S;
+  CHECK(printed == doctest::Approx(350.0 * off_leg).epsilon(1e-3));
+  opt.background_mm = 300;
+  CHECK(LegTemplateMatcher(opt, kInc, 10.0).score(s, p).S < 0.5 * off_leg);  // float rounding only
+  opt.background_mm = 500;
+  CHECK(LegTemplateMatcher(opt, kInc, 10.0).score(s, p).S == doctest::Approx(150.0 * off_leg).epsilon(1e-3));
+  opt.background_mm = 800;  // above T_max
+  CHECK_THROWS_AS(opt.validate("x.yaml"), InputError);
 }
 
 TEST_CASE("Laser options read from YAML and reject bad values") {
@@ -159,6 +200,7 @@ TEST_CASE("Laser options read from YAML and reject bad values") {
   const LaserOptions d;
   CHECK(p.leg_gap_m == d.leg_gap_m);
   CHECK(p.t_max_mm == d.t_max_mm);
+  CHECK(p.background_mm == d.background_mm);
   REQUIRE(p.templates.size() == d.templates.size());
   for (std::size_t i = 0; i < d.templates.size(); ++i) {
     CHECK(p.templates[i].name == d.templates[i].name);

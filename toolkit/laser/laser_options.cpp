@@ -20,10 +20,12 @@ std::vector<LegTemplate> LaserOptions::default_templates() {
 }
 
 LaserOptions LaserOptions::from_yaml(const ConfigReader& c) {
-  c.allow_only({"leg_gap_m", "t_max_mm", "leg_radius_m", "gap_min_depth_m", "sample_bin_m", "per_beam_score", "templates"});
+  c.allow_only({"leg_gap_m", "t_max_mm", "leg_radius_m", "gap_min_depth_m", "sample_bin_m", "per_beam_score", "templates",
+                "background_mm"});
   LaserOptions o;
   c.get("leg_gap_m", o.leg_gap_m);
   c.get("t_max_mm", o.t_max_mm);
+  c.get("background_mm", o.background_mm);
   c.get("leg_radius_m", o.leg_radius_m);
   c.get("gap_min_depth_m", o.gap_min_depth_m);
   c.get("sample_bin_m", o.sample_bin_m);
@@ -61,6 +63,8 @@ void LaserOptions::validate(const std::string& file) const {
   pos(leg_gap_m, "leg_gap_m");
   pos(t_max_mm, "t_max_mm");
   pos(leg_radius_m, "leg_radius_m");
+  if (!(background_mm >= 0 && background_mm <= t_max_mm))
+    throw InputError(file, "laser.background_mm", "must be in [0, t_max_mm] (0 = t_max_mm)");
   pos(sample_bin_m, "sample_bin_m");
   if (!std::isfinite(gap_min_depth_m) || gap_min_depth_m < 0)
     throw InputError(file, "laser.gap_min_depth_m", "must be >= 0");

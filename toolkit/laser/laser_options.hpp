@@ -29,6 +29,12 @@ struct LaserOptions {
   double leg_gap_m = 0.5;
   // T_max (mm): range differences D - U are clipped to +-T_max (paper: 700 mm).
   double t_max_mm = 700.0;
+  // A window beam where the template has no leg (its value T_max) costs
+  // max(0, background_mm - (D - U)): a return at least this far behind U is
+  // as good as empty, one nearer costs the shortfall. 0 (default) = t_max_mm:
+  // Eq. 5-6 as printed (|D - U - T_max| with D - U clipped to [0, T_max]);
+  // see configs/paper.yaml. At most t_max_mm.
+  double background_mm = 0.0;
   // Leg cross-section radius (m) used to draw the templates (our choice: 0.06).
   double leg_radius_m = 0.06;
   // Eq. 1 fills a beam only when nearer returns lie on both sides of it within

@@ -88,13 +88,19 @@ LegScore LegTemplateMatcher::score(const LaserScan& scan, const RepresentativePo
       d = std::clamp(1000.0 * (double(scan.ranges_m[std::size_t(j)]) - p.range_m), 0.0, tmax);
     obs[std::size_t(k + A)] = float(d);
   }
+  const float tmax_f = float(tmax);
+  const double bg = opt_.background_mm > 0 ? opt_.background_mm : tmax;
   LegScore s;
   s.A = A;
   s.S = 1e300;
   for (std::size_t t = 0; t < T_[b].size(); ++t) {
     const auto& T = T_[b][t];
     double sum = 0;
-    for (std::size_t k = 0; k < T.size(); ++k) sum += std::abs(double(obs[k]) - double(T[k]));
+    // Background beams (no leg in the template: T_max) apart from leg
+    // beams: behind the legs anything from background_mm on is empty (the
+    // template draws no leg within 0.5 mm of T_max).
+    for (std::size_t k = 0; k < T.size(); ++k)
+      sum += T[k] >= tmax_f - 0.5f ? std::max(0.0, bg - double(obs[k])) : std::abs(double(obs[k]) - double(T[k]));
     if (sum < s.S) {
       s.S = sum;
       s.best_template = int(t);
