@@ -155,6 +155,8 @@ mapping:
   keyframe_rot_deg: 10.0      # ...or turn. Simulated suite (14 logs), walls within a cell on our ICP map >= 98 %:
                               # every scan 6 of 14, 0.3 m 5, 0.5 m 10, 0.7 m 12, 1.0 m 12, 1.5 m 8 (slides); Radish keyframes are farther apart
   keyframe_seed_score_margin: 0.05  # a match to an older keyframe overlaying this much worse than its seed slid: odometry
+  poor_match_seed_score_margin: 0.0 # a poor match of the previous scan (rotation hypotheses compared) overlaying worse than trusted odometry:
+                                    # odometry (fhw rot 0.432 -> 0.428 deg, gross 0.82 -> 0.62 %; edmonton ATE 0.79 -> 0.83 m; 0.01: fhw 0.428, 0.05: no change)
   points:
     max_range_m: 30.0         # farther returns are too sparse to match
     normal_half_window: 3     # line fit over 7 neighbouring beams

@@ -191,3 +191,23 @@ TEST_CASE("prepare_scan: a wall point's surface reaches half-way to its neighbou
   CHECK(std::min(sp.reach_pos_m[e], sp.reach_neg_m[e]) == 0.0f);
   CHECK(std::max(sp.reach_pos_m[e], sp.reach_neg_m[e]) > 0.0f);
 }
+
+TEST_CASE("PLICP reports the overlay score at its seed and its result when it built the score, else NaN") {
+  const auto s = scene::office_scene();
+  const Pose2 truth(0.5, 0.1, 8 * kDeg);
+  const Pair p = make_pair(s, Pose2(), truth, 5);
+  PlIcpOptions opt;
+  const PlIcpResult good = match_plicp(p.ref, p.cur, truth, opt);  // a good first try: no hypotheses, no score
+  REQUIRE(good.ok);
+  CHECK(good.hypotheses_tried == 1);
+  CHECK(std::isnan(good.seed_score));
+  CHECK(std::isnan(good.match_score));
+  opt.good_inlier_fraction = 1.01;  // every first try poor: rotation hypotheses compared by the score
+  const Pose2 seed(0.5, 0.1, -4 * kDeg);
+  const PlIcpResult r = match_plicp(p.ref, p.cur, seed, opt);
+  REQUIRE(r.hypotheses_tried > 1);
+  const ScanScoreField f(p.ref, opt.score);
+  CHECK(r.seed_score == doctest::Approx(f.score(p.cur, seed)).epsilon(1e-12));
+  CHECK(r.match_score == doctest::Approx(f.score(p.cur, r.motion)).epsilon(1e-12));
+  CHECK(r.match_score > r.seed_score);  // 12 deg off the truth overlays worse
+}

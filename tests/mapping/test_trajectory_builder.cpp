@@ -146,3 +146,48 @@ TEST_CASE("A turn of the odometry on a weak overlay is refused: the step stays o
   const TrajectoryResult on = build_trajectory(log, Matcher::PlIcp, opt);
   for (std::size_t k = 1; k < log.scans.size(); ++k) CHECK(on.reports[k].matched);
 }
+
+TEST_CASE("A poor match of the previous scan is kept when it overlays better than odometry, refused when not") {
+  // Odometry exact but for one step where it misses 25 deg of the turn.
+  // Every first try counts as poor here (good_inlier_fraction above 1), so
+  // PLICP compares rotation hypotheses by the overlay score on every pair;
+  // at the missed turn it finds the turn, which overlays far better than
+  // the odometry's pose.
+  const auto s = scene::office_scene();
+  Log log;
+  Rng rng(21);
+  scene::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  Pose2 truth(-2.0, 0.0, 0.0), odo = truth;
+  for (int k = 0; k < 7; ++k) {
+    if (k > 0) {
+      const Pose2 step(0.5, 0.0, k == 4 ? 28 * kDeg : 3 * kDeg);
+      truth = truth * step;
+      odo = odo * (k == 4 ? Pose2(0.5, 0.0, 3 * kDeg) : step);
+    }
+    log.reference_poses.push_back(truth);
+    log.scan_odometry.push_back(odo);
+    log.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+  }
+  MappingOptions opt;
+  opt.keyframe_trans_m = 0;  // every scan a keyframe: each pair is scan to previous scan
+  opt.keyframe_rot_deg = 0;
+  opt.strong_match_residual_m = 0;  // no match counts as strong...
+  opt.weak_overlay_score = 0;       // ...and no other rule asks for the overlay
+  opt.icp.good_inlier_fraction = 1.01;
+  const TrajectoryResult kept = build_trajectory(log, Matcher::PlIcp, opt);
+  REQUIRE(kept.reports[4].hypotheses > 1);
+  CHECK(kept.reports[4].matched);
+  const Pose2 ref4 = log.reference_poses[3].between(log.reference_poses[4]);
+  CHECK(rot_err_deg(kept.increments[4], ref4) < 1.0);
+  opt.poor_match_seed_score_margin = -1.01;  // below -1: always refused
+  const TrajectoryResult refused = build_trajectory(log, Matcher::PlIcp, opt);
+  CHECK_FALSE(refused.reports[4].matched);
+  CHECK(refused.reports[4].failure == "poor match overlays worse than odometry");
+  CHECK(rot_err_deg(refused.increments[4], ref4) == doctest::Approx(25.0).epsilon(1e-6));
+  // The rule asks only poor matches: with the usual good_inlier_fraction
+  // no first try here is poor and nothing is refused.
+  opt.icp.good_inlier_fraction = PlIcpOptions{}.good_inlier_fraction;
+  const TrajectoryResult usual = build_trajectory(log, Matcher::PlIcp, opt);
+  for (std::size_t k = 1; k < log.scans.size(); ++k) CHECK(usual.reports[k].matched);
+}

@@ -46,6 +46,11 @@ struct MappingOptions {
   // odometry) when the scans overlay (mapping/scan_score.hpp) this much
   // better at its seed; negative: never.
   double keyframe_seed_score_margin = 0.05;
+  // A poor match of the previous scan (PLICP's first try below
+  // icp.good_inlier_fraction, rotation hypotheses compared) is rejected
+  // when trusted odometry overlays the scans more than this better than it
+  // (scores lie in [0, 1]: above 1 never, below -1 always).
+  double poor_match_seed_score_margin = 0.0;
 
   // `section` is the `mapping` section (ConfigReader::child("mapping")).
   static MappingOptions from_yaml(const ConfigReader& section);

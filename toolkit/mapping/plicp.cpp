@@ -73,6 +73,7 @@ class LazyScore {
     if (!field_) field_.emplace(ref_, opt_.score);
     return field_->score(cur_, motion);
   }
+  bool built() const { return field_.has_value(); }
 
  private:
   const ScanPoints& ref_;
@@ -317,6 +318,10 @@ PlIcpResult match_plicp(const ScanPoints& reference, const ScanPoints& current, 
   best.iterations = iters;
   best.hypotheses_tried = tried;
   if (!best.ok) best.motion = seed;
+  if (score.built()) {  // two lookups per point: the field is paid for already
+    best.seed_score = score(seed);
+    best.match_score = score(best.motion);
+  }
   return best;
 }
 

@@ -13,6 +13,7 @@
 // point-to-line residuals robustly (Cauchy), take one Gauss-Newton 3-DoF step.
 // The 3x3 information matrix is checked for directions it cannot see (a long
 // featureless corridor): the step leaves those at the seed, i.e. odometry.
+#include <cmath>
 #include <string>
 #include <Eigen/Core>
 
@@ -79,6 +80,11 @@ struct PlIcpResult {
   // residuals are not independent (shared neighbours in the line fits) and
   // wrong pairs are not in it. mapping/odometry_fusion.hpp counts a share of it.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+  // Correlative overlay (mapping/scan_score.hpp) at the seed and at
+  // `motion`, when the matcher built the score (to compare rotation
+  // hypotheses after a poor first try, or a corridor's two candidates);
+  // NaN otherwise.
+  double seed_score = NAN, match_score = NAN;
   std::string failure;     // why not ok
 };
 

@@ -136,6 +136,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         Pose2 u = seed;
         bool ok = false;
         Eigen::Matrix3d match_cov = Eigen::Matrix3d::Constant(NAN);
+        double match_seed_score = NAN, match_score = NAN;
         const bool enough = int(cur.size()) >= opt.icp.min_correspondences &&
                             int(key.size()) >= opt.icp.min_correspondences;
         if (!enough) {
@@ -153,6 +154,8 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
           rep.residual_m = r.residual_m;
           rep.failure = r.failure;
           match_cov = r.covariance;
+          match_seed_score = r.seed_score;
+          match_score = r.match_score;
           if (r.ok) {
             u = r.motion;
             ok = true;
@@ -208,6 +211,18 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
             note(res.messages, "scan " + std::to_string(k) + ": match overlays worse than its seed, step on odometry");
             ok = false;
           }
+        }
+        // Matched to the previous scan, a poor match (its first try below
+        // good_inlier_fraction: PLICP compared rotation hypotheses by the
+        // overlay score) that overlays the scans worse than trusted
+        // odometry does is no correction of it (fhw 315: 0.45 m off,
+        // odometry 0.16 m; score 0.125 against odometry's 0.144).
+        if (ok && key_k + 1 == k && key_trusted && rep.hypotheses > 1 &&
+            std::isfinite(match_seed_score) && std::isfinite(match_score) &&
+            match_seed_score > match_score + opt.poor_match_seed_score_margin) {
+          rep.failure = "poor match overlays worse than odometry";
+          note(res.messages, "scan " + std::to_string(k) + ": poor match overlays worse than odometry, step on odometry");
+          ok = false;
         }
         // The match fused with the odometry from the keyframe by their
         // information: a direction the scans hardly see (a corridor's length,
