@@ -239,7 +239,6 @@ struct MultigridCache : SolverCache {
   std::size_t goal = 0;
   std::vector<int> cell_of;       // unknown -> cell
   std::vector<int> index;         // cell -> unknown or -1
-  std::vector<std::array<int, 4>> nb_pos;   // per unknown: nnz position of that neighbour or -1
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
   std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
@@ -291,35 +290,29 @@ struct MultigridCache : SolverCache {
     L.col.clear();
     L.col.reserve(5 * std::size_t(n));  // a row is the diagonal and at most four neighbours
     L.ptr.assign(n + 1, 0);
-    L.diag.resize(n);
-    nb_pos.resize(n);
+    L.diag.clear();  // level 0's row k is its diagonal at ptr[k], then its neighbours in fine[k]'s order
     L.bx.resize(n);
     L.by.resize(n);
+    fine.resize(n);
     for (int k = 0; k < n; ++k) {
       const int c = cell_of[k], ix = c % width, iy = c / width;
       L.bx[k] = ix;
       L.by[k] = iy;
-      L.diag[k] = int(L.col.size());
       L.col.push_back(k);
       const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
       for (int q = 0; q < 4; ++q) {
         const int jx = ix + d[q][0], jy = iy + d[q][1];
-        nb_pos[k][q] = -1;
+        fine[k].nb[q] = k;  // none: the row itself with weight 0
+        fine[k].w[q] = 0.0f;
         if (mask.in_bounds(jx, jy) && index[jy * width + jx] >= 0) {
-          nb_pos[k][q] = int(L.col.size());
-          L.col.push_back(index[jy * width + jx]);
+          fine[k].nb[q] = index[jy * width + jx];
+          L.col.push_back(fine[k].nb[q]);
         }
       }
       L.ptr[k + 1] = int(L.col.size());
     }
     L.val.clear();  // level 0's values live in fine / fine_wd
-    fine.resize(n);
     fine_wd.assign(n, {0.0, 0.0, 0.0, 0.0});
-    for (int k = 0; k < n; ++k)
-      for (int q = 0; q < 4; ++q) {
-        fine[k].nb[q] = nb_pos[k][q] >= 0 ? L.col[nb_pos[k][q]] : k;
-        fine[k].w[q] = 0.0f;
-      }
     active.assign(n, 1);
     const double tb = thread_cpu_ms();
     // Coarsen until a dense LU is cheap (every unknown is connected to the
@@ -483,9 +476,10 @@ struct MultigridCache : SolverCache {
       if (l == 0) {
         for (int i = 0; i < f.n; ++i) {
           if (!active[i]) continue;  // identity rows would fake a sink on the coarse level
-          c.val[f.cmap[f.diag[i]]] += 1.0;
+          int p = f.ptr[i];
+          c.val[f.cmap[p++]] += 1.0;  // the diagonal, then the neighbours in fine[i]'s order
           for (int q = 0; q < 4; ++q)
-            if (nb_pos[i][q] >= 0) c.val[f.cmap[nb_pos[i][q]]] += fine_wd[i][q];
+            if (fine[i].nb[q] != i) c.val[f.cmap[p++]] += fine_wd[i][q];
         }
       } else {
         for (int i = 0; i < f.n; ++i)
