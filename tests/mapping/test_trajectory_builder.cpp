@@ -11,15 +11,23 @@ using namespace tagalong::mapping;
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
+// One scan of the office scene taken at `truth` (1 cm range noise), logged
+// with odometry pose `odo`.
+void add_office_scan(Log& log, const Pose2& truth, const Pose2& odo, Rng& rng) {
+  static const auto s = scene::office_scene();
+  scene::ScanSpec spec;
+  spec.noise_sigma_m = 0.01;
+  log.reference_poses.push_back(truth);
+  log.scan_odometry.push_back(odo);
+  log.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+}
+
 // A loop through the office scene: true poses, scans, and odometry that
 // drifts (a gain error in heading and in distance).
 Log made_log(int n, std::uint64_t seed) {
-  const auto s = scene::office_scene();
   Log log;
   log.info.name = "made";
   Rng rng(seed);
-  scene::ScanSpec spec;
-  spec.noise_sigma_m = 0.01;
   Pose2 truth(-2.0, 0.0, 0.0), odo = truth;
   for (int k = 0; k < n; ++k) {
     if (k > 0) {
@@ -27,9 +35,7 @@ Log made_log(int n, std::uint64_t seed) {
       truth = truth * step;
       odo = odo * Pose2(step.x_m * 1.05, 0.01, step.theta_rad * 1.1 + 0.5 * kDeg);
     }
-    log.reference_poses.push_back(truth);
-    log.scan_odometry.push_back(odo);
-    log.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+    add_office_scan(log, truth, odo, rng);
   }
   return log;
 }
@@ -84,16 +90,11 @@ TEST_CASE("Bad input is counted and the builder carries on with odometry") {
 
 TEST_CASE("Scans are matched against the last keyframe, a new one after keyframe_trans_m") {
   // 0.1 m straight steps through the office scene (a 10 Hz log), exact odometry.
-  const auto s = scene::office_scene();
   Log log;
   Rng rng(11);
-  scene::ScanSpec spec;
-  spec.noise_sigma_m = 0.01;
   for (int k = 0; k < 25; ++k) {
     const Pose2 truth(-2.0 + 0.1 * k, 0.2, 0.0);
-    log.reference_poses.push_back(truth);
-    log.scan_odometry.push_back(truth);
-    log.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+    add_office_scan(log, truth, truth, rng);
   }
   MappingOptions opt;
   opt.keyframe_trans_m = 0.25;  // moved 0.3 m at the third scan after a keyframe
@@ -117,9 +118,7 @@ TEST_CASE("Scans are matched against the last keyframe, a new one after keyframe
   Log turn;
   for (int k = 0; k < 10; ++k) {
     const Pose2 truth(0.5, 0.3, 4.0 * kDeg * k);
-    turn.reference_poses.push_back(truth);
-    turn.scan_odometry.push_back(truth);
-    turn.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+    add_office_scan(turn, truth, truth, rng);
   }
   MappingOptions topt;
   topt.keyframe_trans_m = 10.0;
@@ -153,11 +152,8 @@ TEST_CASE("A poor match of the previous scan is kept when it overlays better tha
   // PLICP compares rotation hypotheses by the overlay score on every pair;
   // at the missed turn it finds the turn, which overlays far better than
   // the odometry's pose.
-  const auto s = scene::office_scene();
   Log log;
   Rng rng(21);
-  scene::ScanSpec spec;
-  spec.noise_sigma_m = 0.01;
   Pose2 truth(-2.0, 0.0, 0.0), odo = truth;
   for (int k = 0; k < 7; ++k) {
     if (k > 0) {
@@ -165,9 +161,7 @@ TEST_CASE("A poor match of the previous scan is kept when it overlays better tha
       truth = truth * step;
       odo = odo * (k == 4 ? Pose2(0.5, 0.0, 3 * kDeg) : step);
     }
-    log.reference_poses.push_back(truth);
-    log.scan_odometry.push_back(odo);
-    log.scans.push_back(scene::cast_scan(s, truth, spec, &rng));
+    add_office_scan(log, truth, odo, rng);
   }
   MappingOptions opt;
   opt.keyframe_trans_m = 0;  // every scan a keyframe: each pair is scan to previous scan
