@@ -153,7 +153,9 @@ mapping:
   # but gives no parameters: every value below is our choice.
   odometry_jump_m: 3.0        # an odometry step beyond this is a jump, not motion
   odometry_jump_deg: 90.0
-  max_correction_m: 1.0       # ICP moving this far from odometry is a wrong lock
+  max_correction_m: 1.0       # ICP moving this far from odometry is a wrong lock...
+  max_correction_base_m: 0.3  # ...or this plus max_correction_per_m x the odometry's step, when shorter (a spin in place: fhw 60, 62):
+  max_correction_per_m: 0.3   # fhw rot 0.428 -> 0.399 deg, gross 0.62 -> 0.41 %; csail rot 0.674 -> 0.658; others and simulated unchanged (0.2: f079 4 new gross pairs, 0.25: 1)
   max_correction_deg: 30.0
   strong_match_residual_m: 0.02      # ...but a larger rotation is kept when ICP fits this well
   strong_match_inlier_fraction: 0.5  # (odometry can miss a turn: seattle scan 27 lost 80 deg)

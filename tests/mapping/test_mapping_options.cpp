@@ -60,6 +60,8 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.odometry_jump_m == d.odometry_jump_m);
   CHECK(o.odometry_jump_deg == d.odometry_jump_deg);
   CHECK(o.max_correction_m == d.max_correction_m);
+  CHECK(o.max_correction_base_m == d.max_correction_base_m);
+  CHECK(o.max_correction_per_m == d.max_correction_per_m);
   CHECK(o.max_correction_deg == d.max_correction_deg);
   CHECK(o.keyframe_trans_m == d.keyframe_trans_m);
   CHECK(o.keyframe_rot_deg == d.keyframe_rot_deg);

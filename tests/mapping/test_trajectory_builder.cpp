@@ -185,3 +185,22 @@ TEST_CASE("A poor match of the previous scan is kept when it overlays better tha
   const TrajectoryResult usual = build_trajectory(log, Matcher::PlIcp, opt);
   for (std::size_t k = 1; k < log.scans.size(); ++k) CHECK(usual.reports[k].matched);
 }
+
+TEST_CASE("The translation bound on a correction grows with the odometry's step") {
+  // made_log's odometry is 5 % long and drifts 1 cm sideways per 0.5 m step:
+  // the matches correct it by 2.5-3 cm per step.
+  const Log log = made_log(8, 17);
+  MappingOptions opt;
+  opt.keyframe_trans_m = 0;  // scan to previous scan: the seed is the odometry step
+  opt.keyframe_rot_deg = 0;
+  opt.max_correction_base_m = 0.01;
+  opt.max_correction_per_m = 0.0;  // bound 1 cm: every correction is beyond it
+  const TrajectoryResult tight = build_trajectory(log, Matcher::PlIcp, opt);
+  for (std::size_t k = 1; k < log.scans.size(); ++k) {
+    CHECK_FALSE(tight.reports[k].matched);
+    CHECK(tight.reports[k].failure == "correction beyond bounds");
+  }
+  opt.max_correction_per_m = 0.1;  // bound 1 cm + 0.1 x 0.525 m = 6.3 cm: every correction within it
+  const TrajectoryResult loose = build_trajectory(log, Matcher::PlIcp, opt);
+  for (std::size_t k = 1; k < log.scans.size(); ++k) CHECK(loose.reports[k].matched);
+}

@@ -6,11 +6,15 @@ namespace tagalong::mapping {
 
 MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   MappingOptions o;
-  c.allow_only({"points", "icp", "pcl_icp", "grid", "odometry_jump_m", "odometry_jump_deg", "fusion", "max_correction_m",
+  c.allow_only({"points", "icp", "pcl_icp", "grid", "odometry_jump_m", "odometry_jump_deg", "fusion", "max_correction_m", "max_correction_base_m", "max_correction_per_m",
                 "max_correction_deg", "strong_match_residual_m", "strong_match_inlier_fraction", "keyframe_trans_m", "keyframe_rot_deg", "keyframe_seed_score_margin", "poor_match_seed_score_margin", "weak_overlay_score", "weak_overlay_max_correction_deg"});
   c.get("odometry_jump_m", o.odometry_jump_m);
   c.get("odometry_jump_deg", o.odometry_jump_deg);
   c.get("max_correction_m", o.max_correction_m);
+  c.get("max_correction_base_m", o.max_correction_base_m);
+  c.get("max_correction_per_m", o.max_correction_per_m);
+  if (!(o.max_correction_base_m >= 0)) c.fail("max_correction_base_m", "must be non-negative");
+  if (!(o.max_correction_per_m >= 0)) c.fail("max_correction_per_m", "must be non-negative");
   c.get("max_correction_deg", o.max_correction_deg);
   c.get("strong_match_residual_m", o.strong_match_residual_m);
   c.get("strong_match_inlier_fraction", o.strong_match_inlier_fraction);

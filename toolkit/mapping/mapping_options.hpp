@@ -23,6 +23,12 @@ struct MappingOptions {
   // ICP results that differ from the odometry increment by more than this are
   // rejected (the match locked onto the wrong structure): odometry is kept.
   double max_correction_m = 1.0;
+  // ...and the translation bound is tighter for short steps: at most
+  // max_correction_base_m + max_correction_per_m x the odometry's motion
+  // (seed) length. Wheels turning in place do not err by 0.3 m (fhw 60, 62:
+  // a spin, the match slid 0.30 and 0.45 m and turned 8-16 deg wrong).
+  double max_correction_base_m = 0.3;
+  double max_correction_per_m = 0.3;
   double max_correction_deg = 30.0;
   // ...except that a rotation beyond max_correction_deg is kept when our ICP
   // matched strongly (RMS residual at most this and at least this share of

@@ -1,5 +1,6 @@
 #include "mapping/trajectory_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <optional>
@@ -180,7 +181,9 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
           const bool strong = matcher == Matcher::PlIcp && rep.residual_m <= opt.strong_match_residual_m &&
                               rep.inlier_fraction >= opt.strong_match_inlier_fraction;
           // Without trusted odometry there is nothing to bound the match by.
-          if (!finite(u) || (key_trusted && (corr.translation().norm() > opt.max_correction_m ||
+          const double max_corr_m =
+              std::min(opt.max_correction_m, opt.max_correction_base_m + opt.max_correction_per_m * seed.translation().norm());
+          if (!finite(u) || (key_trusted && (corr.translation().norm() > max_corr_m ||
                                              (!strong && std::abs(corr.theta_rad) > opt.max_correction_deg * kDeg)))) {
             rep.failure = "correction beyond bounds";
             note(res.messages, "scan " + std::to_string(k) + ": match too far from odometry, step on odometry");
