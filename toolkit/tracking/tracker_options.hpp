@@ -46,7 +46,7 @@ struct TrackerOptions {
   // window (hog_window of the unclipped person box) is inside the image;
   // elsewhere H is unavailable (see configs/paper.yaml). 0 = wherever the
   // person region counts (person.min_visible), as before session 6.
-  double hog_min_visible = 0.7;
+  double hog_min_visible = 0.75;
   double hog_box_raise = 0.1;  // HOG window moved up by this share of its height (see configs/paper.yaml)
   // The H and C regions of a point are those of a person standing at the
   // centroid of the points within this radius (tracking/person_region.hpp):
