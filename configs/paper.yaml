@@ -167,6 +167,8 @@ mapping:
   keyframe_seed_score_margin: 0.05  # a match to an older keyframe overlaying this much worse than its seed slid: odometry
   poor_match_seed_score_margin: 0.0 # a poor match of the previous scan (rotation hypotheses compared) overlaying worse than trusted odometry:
                                     # odometry (fhw rot 0.432 -> 0.428 deg, gross 0.82 -> 0.62 %; edmonton ATE 0.79 -> 0.83 m; 0.01: fhw 0.428, 0.05: no change)
+  degenerate_rematch_turn_deg: 8.0  # a corridor match turning odometry this much is matched again from the odometry's translation turned by half that:
+                                    # csail gross 2.22 -> 1.98 % (246), ATE 0.91 -> 0.88 m, rot +0.001 deg; intel ATE 0.47 -> 0.48; 2 and 5 deg: fhw rot 0.399 -> 0.420
   points:
     max_range_m: 30.0         # farther returns are too sparse to match
     normal_half_window: 3     # line fit over 7 neighbouring beams

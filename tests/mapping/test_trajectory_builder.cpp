@@ -204,3 +204,19 @@ TEST_CASE("The translation bound on a correction grows with the odometry's step"
   const TrajectoryResult loose = build_trajectory(log, Matcher::PlIcp, opt);
   for (std::size_t k = 1; k < log.scans.size(); ++k) CHECK(loose.reports[k].matched);
 }
+
+TEST_CASE("turned_odometry_seed turns the odometry's translation by half its heading error") {
+  // Truth: an arc of radius 1 m turned 60 deg; chord length 1 m at 30 deg.
+  const Pose2 truth(std::sin(60 * kDeg), 1.0 - std::cos(60 * kDeg), 60 * kDeg);
+  // The odometry got the turn as 20 deg but the length right: its chord
+  // points 10 deg ahead.
+  const Pose2 odo(std::cos(10 * kDeg), std::sin(10 * kDeg), 20 * kDeg);
+  const Pose2 s = turned_odometry_seed(odo, truth.theta_rad);
+  CHECK(s.x_m == doctest::Approx(truth.x_m).epsilon(1e-12));
+  CHECK(s.y_m == doctest::Approx(truth.y_m).epsilon(1e-12));
+  CHECK(s.theta_rad == doctest::Approx(truth.theta_rad).epsilon(1e-12));
+  // No heading error: the odometry itself.
+  const Pose2 same = turned_odometry_seed(odo, odo.theta_rad);
+  CHECK(same.x_m == doctest::Approx(odo.x_m).epsilon(1e-12));
+  CHECK(same.y_m == doctest::Approx(odo.y_m).epsilon(1e-12));
+}

@@ -57,6 +57,11 @@ struct MappingOptions {
   // when trusted odometry overlays the scans more than this better than it
   // (scores lie in [0, 1]: above 1 never, below -1 always).
   double poor_match_seed_score_margin = 0.0;
+  // A degenerate match of the previous scan that turns trusted odometry by
+  // at least this much is matched again from turned_odometry_seed()
+  // (trajectory_builder.hpp): its unseen direction came from a translation
+  // integrated along the wrong heading. 0: never.
+  double degenerate_rematch_turn_deg = 8.0;
 
   // `section` is the `mapping` section (ConfigReader::child("mapping")).
   static MappingOptions from_yaml(const ConfigReader& section);

@@ -65,6 +65,15 @@ std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt
   return inc;
 }
 
+Pose2 turned_odometry_seed(const Pose2& odometry, double theta_rad) {
+  // Turning at a constant rate, the chord of the arc points half the turn
+  // ahead of the start: a turn that the odometry got wrong by d turns its
+  // translation by d / 2.
+  const double h = 0.5 * wrap_angle(theta_rad - odometry.theta_rad);
+  const double c = std::cos(h), s = std::sin(h);
+  return {c * odometry.x_m - s * odometry.y_m, s * odometry.x_m + c * odometry.y_m, theta_rad};
+}
+
 namespace {
 // The scan with the beams that hit one of `people` (base frame) made invalid.
 LaserScan without_people(const LaserScan& scan, const std::vector<Eigen::Vector2d>& people, double radius_m) {
@@ -146,7 +155,18 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
           note(res.messages, "scan " + std::to_string(k) + ": too few valid beams (" + std::to_string(cur.size()) +
                                  "), step on odometry");
         } else if (matcher == Matcher::PlIcp) {
-          const PlIcpResult r = match_plicp(key, cur, seed, key_k + 1 < k ? icp_older : opt.icp);
+          PlIcpResult r = match_plicp(key, cur, seed, key_k + 1 < k ? icp_older : opt.icp);
+          if (r.ok && r.degenerate && key_k + 1 == k && trusted[k] && opt.degenerate_rematch_turn_deg > 0 &&
+              std::abs(wrap_angle(r.motion.theta_rad - seed.theta_rad)) >= opt.degenerate_rematch_turn_deg * kDeg) {
+            // The unseen direction was left at the odometry's translation,
+            // which the odometry integrated along its own, wrong, heading.
+            const PlIcpResult again = match_plicp(key, cur, turned_odometry_seed(seed, r.motion.theta_rad), opt.icp);
+            if (again.ok) {
+              const int it = r.iterations;
+              r = again;
+              r.iterations += it;
+            }
+          }
           iters += r.iterations;
           rep.degenerate = r.degenerate;
           rep.hypotheses = r.hypotheses_tried;

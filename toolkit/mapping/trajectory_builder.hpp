@@ -56,6 +56,12 @@ struct TrajectoryResult {
 std::vector<Pose2> odometry_increments(const Log& log, const MappingOptions& opt, TrajectoryWarnings& w,
                                        std::vector<std::string>& messages, std::vector<std::uint8_t>* trusted = nullptr);
 
+// The odometry increment with its heading replaced by `theta_rad` and its
+// translation turned by half the difference (the chord of an arc turned at
+// a constant rate): where a match that found the turn leaves its unseen
+// direction (MappingOptions::degenerate_rematch_turn_deg).
+Pose2 turned_odometry_seed(const Pose2& odometry, double theta_rad);
+
 // Poses start at the log's first odometry pose (else the origin) so that the
 // trajectory lies in the odometry frame.
 // `tracked_people(k)`, when given, says where the tracked people (the
