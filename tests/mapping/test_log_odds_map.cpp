@@ -174,3 +174,36 @@ TEST_CASE("Something standing in open space is not marked until it stays; a wall
   CHECK(o.log_odds(22, 20) == doctest::Approx(before + opt.log_odds_hit));
   CHECK(o.appeared_beams() == 0);
 }
+
+TEST_CASE("A beam grazing the wall it ends on does not clear the wall's cells before its hit") {
+  // Three beams from the origin, 0.5 deg apart about 14.2 deg, ending on the
+  // wall y = 1.01 (x = 4.02 for the middle one; neighbouring hits 0.15 m
+  // apart). The middle beam runs within half a cell (2.5 cm) of the wall
+  // for the last 0.025 / sin(14.2 deg) = 0.102 m before its hit.
+  const double deg = M_PI / 180.0, wall_y = 1.01, mid = std::atan2(wall_y, 4.02);
+  LaserScan s;
+  s.angle_min_rad = float(mid - 0.5 * deg);
+  s.angle_increment_rad = float(0.5 * deg);
+  s.range_min_m = 0.05f;
+  s.range_max_m = 30.0f;
+  for (int i = 0; i < 3; ++i) s.ranges_m.push_back(float(wall_y / std::sin(mid + (i - 1) * 0.5 * deg)));
+  s.sanitize();
+  const Eigen::Vector2d dir(std::cos(mid), std::sin(mid)), hit = dir * std::hypot(4.02, wall_y);
+  for (const double keep : {0.5, 0.0}) {
+    OccupancyOptions opt;  // 0.05 m cells
+    opt.grazing_keep_cells = keep;
+    LogOddsMap m({-1, -1}, {6, 3}, opt);
+    m.integrate(s, Pose2());
+    // 3 cm before the hit, inside the kept stretch: cell (99, 40), the
+    // wall's own row (y 1.00-1.05; the lower beam passes below, in row 39).
+    const Eigen::Vector2i c = m.cell_of(hit - 0.03 * dir);
+    REQUIRE(c == Eigen::Vector2i(99, 40));
+    // 0.3 m before the hit: beyond it, cleared either way.
+    const Eigen::Vector2i f = m.cell_of(hit - 0.3 * dir);
+    if (keep > 0) CHECK(m.log_odds(c.x(), c.y()) == 0.0f);
+    else CHECK(m.log_odds(c.x(), c.y()) < 0.0f);
+    CHECK(m.log_odds(f.x(), f.y()) < 0.0f);
+    const Eigen::Vector2i h = m.cell_of(hit);
+    CHECK(m.log_odds(h.x(), h.y()) > 0.0f);
+  }
+}

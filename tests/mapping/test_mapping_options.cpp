@@ -23,6 +23,7 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.grid.see_through_margin_m == d.grid.see_through_margin_m);
   CHECK(o.grid.min_see_through == d.grid.min_see_through);
   CHECK(o.grid.margin_m == d.grid.margin_m);
+  CHECK(o.grid.grazing_keep_cells == d.grid.grazing_keep_cells);
   CHECK(o.fusion.enabled == d.fusion.enabled);
   CHECK(o.fusion.odometry_sigma_rel == d.fusion.odometry_sigma_rel);
   CHECK(o.fusion.odometry_sigma_floor_m == d.fusion.odometry_sigma_floor_m);

@@ -101,6 +101,35 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
   // Hits first, so that a cell hit by one beam of this scan is not also
   // cleared by a neighbouring beam of the same scan.
   std::vector<std::pair<Eigen::Vector2d, double>> clear_only, with_hit;
+  std::vector<double> keep_m;  // per hit: the last stretch before it that its beam does not clear
+  // Hit points (world) of the beams that will mark, for the surface's direction at each hit.
+  std::vector<Eigen::Vector2d> ends(scan.size(), Eigen::Vector2d(NAN, NAN));
+  for (std::size_t i = 0; opt_.grazing_keep_cells > 0 && i < scan.size(); ++i) {
+    const float r = scan.ranges_m[i];
+    if (!std::isfinite(r) || r <= 0.0f || (scan.range_max_m > 0 && r >= scan.range_max_m) || r > reach) continue;
+    if ((have_valid && !scan.is_valid(i)) || r < scan.range_min_m) continue;
+    const double a = sensor.theta_rad + scan.angle_rad(i);
+    ends[i] = o + double(r) * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  // A beam ending on a surface at incidence alpha runs within
+  // grazing_keep_cells cells of it for the last k res / sin(alpha) metres:
+  // those cells hold the surface, the beam proves nothing free there. Along
+  // a corridor's far walls the beams graze, and a pose off by 0.1 deg let
+  // them clear the wall the other passes had marked (simulated walls within
+  // a cell 95.8-97.4 % on lookalike-4 and paper-corridor at ATE 3-12 mm).
+  auto grazing_keep = [&](std::size_t i, const Eigen::Vector2d& dir, double r) {
+    if (!(opt_.grazing_keep_cells > 0)) return 0.0;
+    const Eigen::Vector2d& p = ends[i];
+    constexpr double kNeighbourM = 0.3;  // farther neighbours are another surface
+    const bool a = i > 0 && ends[i - 1].allFinite() && (ends[i - 1] - p).norm() < kNeighbourM;
+    const bool b = i + 1 < ends.size() && ends[i + 1].allFinite() && (ends[i + 1] - p).norm() < kNeighbourM;
+    if (!a && !b) return 0.0;
+    const Eigen::Vector2d t = (b ? ends[i + 1] : p) - (a ? ends[i - 1] : p);
+    if (!(t.norm() > 1e-9)) return 0.0;
+    const double sin_inc = std::abs(dir.x() * t.y() - dir.y() * t.x()) / t.norm();
+    constexpr double kMaxKeepM = 1.0, kMinSin = 0.05;  // at most 1 m, from 3 deg of incidence down
+    return std::min({kMaxKeepM, 0.9 * r, opt_.grazing_keep_cells * opt_.resolution_m / std::max(sin_inc, kMinSin)});
+  };
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const float r = scan.ranges_m[i];
     if (!std::isfinite(r) || r < 0.0f) continue;  // no information
@@ -129,6 +158,7 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
         if (len > 0) clear_only.push_back({o + len * dir, 0.0});
       } else {
         with_hit.push_back({end, 1.0 - opt_.see_through_margin_m / std::max<double>(r, 1e-3)});
+        keep_m.push_back(grazing_keep(i, dir, double(r)));
       }
     }
     ++used;
@@ -143,7 +173,12 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
     if (cs.hits < 65535) ++cs.hits;
     cs.through = 0;
   }
-  for (const auto& h : with_hit) trace(o, h.first, h.second);
+  for (std::size_t j = 0; j < with_hit.size(); ++j) {
+    // Cleared up to the kept stretch; the see-through bound stays where it was.
+    const auto& [end, through] = with_hit[j];
+    const double r = (end - o).norm(), len = r - keep_m[j];
+    trace(o, o + (end - o) * (len / r), through * r / len);
+  }
   for (const auto& h : clear_only) {
     trace(o, h.first, h.second);
     const Eigen::Vector2i c = cell_of(h.first);

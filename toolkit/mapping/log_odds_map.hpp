@@ -30,6 +30,10 @@ struct OccupancyOptions {
   // and the cell held a moving object. A wall is hit again before pose noise
   // lets this many grazing beams through it.
   int min_see_through = 3;
+  // A beam does not clear the last stretch before its hit where it runs
+  // within this many cells of the surface it hit (log_odds_map.cpp); 0: it
+  // clears up to the hit.
+  double grazing_keep_cells = 0.5;
   // Beams ending within this distance of a tracked person (the followed one
   // or another; the people tracker knows where) clear up to the person and
   // mark nothing: a person who stands still until the log ends is never seen

@@ -102,7 +102,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   const ConfigReader g = c.child("grid");
   g.allow_only({"resolution_m", "log_odds_hit", "log_odds_free", "log_odds_min", "log_odds_max", "occupied_above",
                 "free_below", "max_map_range_m", "max_range_clear_m", "see_through_margin_m", "min_see_through",
-                "followed_person_radius_m", "appear_free_log_odds", "appear_persist_scans",
+                "followed_person_radius_m", "appear_free_log_odds", "appear_persist_scans", "grazing_keep_cells",
                 "margin_m"});
   g.get("resolution_m", o.grid.resolution_m);
   g.get("log_odds_hit", o.grid.log_odds_hit);
@@ -118,6 +118,8 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   g.get("followed_person_radius_m", o.grid.followed_person_radius_m);
   g.get("appear_free_log_odds", o.grid.appear_free_log_odds);
   g.get("appear_persist_scans", o.grid.appear_persist_scans);
+  g.get("grazing_keep_cells", o.grid.grazing_keep_cells);
+  if (!(o.grid.grazing_keep_cells >= 0)) g.fail("grazing_keep_cells", "must be non-negative");
   if (o.grid.appear_persist_scans < 1) g.fail("appear_persist_scans", "must be at least 1");
   g.get("margin_m", o.grid.margin_m);
   if (!(o.grid.resolution_m > 0)) g.fail("resolution_m", "must be positive");
