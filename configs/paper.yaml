@@ -234,8 +234,8 @@ mapping:
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
     grazing_keep_cells: 0.5   # a beam clears nothing where it runs within half a cell of the surface it hit (simulated 21 logs, walls within a
-                              # cell on our ICP map: lookalike-4 95.8 -> 97.98 %, paper-corridor 96.6 -> 97.4 %, mean 99.40 -> 99.66 %; still 19 of 21
-                              # >= 98 %; 0.6 / 0.7 / 1.0: 19 too, 0.7 and 1.0 with a followed-person cell next to a wall on return_obstacle-3)
+                              # cell on our ICP map >= 98 % and no person cell: 19 -> 21 of 21, mean 99.40 -> 99.79 %, lookalike-4 95.8 -> 98.9,
+                              # paper-corridor 96.6 -> 98.6; 0.7 and 1.0 cells left a followed-person cell next to a wall on return_obstacle-3)
     followed_person_radius_m: 0.4  # beams ending this near a tracked person (target or other) mark nothing
     appear_free_log_odds: -1.2  # a hit in a cell free with all 8 neighbours (~4 passes): someone walked in, no mark...
     appear_persist_scans: 10    # ...unless hit in this many scans without being seen through: a new obstacle

@@ -116,11 +116,15 @@ std::size_t LogOddsMap::integrate(const LaserScan& scan, const Pose2& robot_pose
   // those cells hold the surface, the beam proves nothing free there. Along
   // a corridor's far walls the beams graze, and a pose off by 0.1 deg let
   // them clear the wall the other passes had marked (simulated walls within
-  // a cell 95.8-97.4 % on lookalike-4 and paper-corridor at ATE 3-12 mm).
+  // a cell 95.8-96.6 % on lookalike-4 and paper-corridor at ATE 3-12 mm).
   auto grazing_keep = [&](std::size_t i, const Eigen::Vector2d& dir, double r) {
     if (!(opt_.grazing_keep_cells > 0)) return 0.0;
     const Eigen::Vector2d& p = ends[i];
-    constexpr double kNeighbourM = 0.3;  // farther neighbours are another surface
+    // Farther neighbours are taken for another surface. At grazing incidence
+    // neighbouring hits lie far apart (0.5 deg at 10 m and 10 deg: 0.5 m):
+    // 0.3 m left lookalike-4 and paper-corridor at 97.4-98.0 %, 0.6 and 1.0
+    // m brought both above 98 % (session 6).
+    constexpr double kNeighbourM = 0.6;
     const bool a = i > 0 && ends[i - 1].allFinite() && (ends[i - 1] - p).norm() < kNeighbourM;
     const bool b = i + 1 < ends.size() && ends[i + 1].allFinite() && (ends[i + 1] - p).norm() < kNeighbourM;
     if (!a && !b) return 0.0;
