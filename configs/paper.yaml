@@ -174,6 +174,8 @@ mapping:
   keyframe_seed_score_margin: 0.05  # a match to an older keyframe overlaying this much worse than its seed slid: odometry
   poor_match_seed_score_margin: 0.0 # a poor match of the previous scan (rotation hypotheses compared) overlaying worse than trusted odometry:
                                     # odometry (fhw rot 0.432 -> 0.428 deg, gross 0.82 -> 0.62 %; edmonton ATE 0.79 -> 0.83 m; 0.01: fhw 0.428, 0.05: no change)
+  degenerate_rematch_turn_deg: 8.0  # a corridor match turning odometry this much is matched again from the odometry's translation turned by half that:
+                                    # csail gross 2.22 -> 1.98 % (246), ATE 0.91 -> 0.88 m, rot +0.001 deg; intel ATE 0.47 -> 0.48; 2 and 5 deg: fhw rot 0.399 -> 0.420
   points:
     max_range_m: 30.0         # farther returns are too sparse to match
     normal_half_window: 3     # line fit over 7 neighbouring beams
@@ -232,6 +234,9 @@ mapping:
     max_range_clear_m: 10.0   # no-return beams clear this far, never prove see-through
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
+    grazing_keep_cells: 0.5   # a beam clears nothing where it runs within half a cell of the surface it hit (simulated 21 logs, walls within a
+                              # cell on our ICP map >= 98 % and no person cell: 19 -> 21 of 21, mean 99.40 -> 99.79 %, lookalike-4 95.8 -> 98.9,
+                              # paper-corridor 96.6 -> 98.6; 0.7 and 1.0 cells left a followed-person cell next to a wall on return_obstacle-3)
     followed_person_radius_m: 0.4  # beams ending this near a tracked person (target or other) mark nothing
     appear_free_log_odds: -1.2  # a hit in a cell free with all 8 neighbours (~4 passes): someone walked in, no mark...
     appear_persist_scans: 10    # ...unless hit in this many scans without being seen through: a new obstacle
