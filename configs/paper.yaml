@@ -90,7 +90,7 @@ laser:
   # printed. Session 6 (behind real legs there is clutter within T_max): legs-eval point AUC of L on
   # ../shared/data/legs/labelled by background_mm: 700 (= 0) 0.591, 400 0.656, 300 0.667, 200 0.636, 100 0.561;
   # but on the simulator's suites (clean backgrounds, walls gain as much) at 300 Table 1 L 0.645 -> 0.472
-  # (seed 1), 0.655 -> 0.455 (seed 2), L+H+C 0.915 -> 0.911, 0.928 -> 0.919: so as printed.
+  # (seed 1), 0.655 -> 0.455 (seed 2), L+H+C 0.915 -> 0.911, 0.928 -> 0.919 (at hog_min_visible 0.7): so as printed.
   background_mm: 0
   leg_radius_m: 0.06    # leg cross-section used to draw the templates (our choice)
   gap_min_depth_m: 0.1  # Eq. 1 fills a beam only if both sides are nearer by this (our reading, noise margin)
