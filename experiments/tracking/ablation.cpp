@@ -54,14 +54,15 @@ void write_atomically(const std::string& path, const std::string& text) {
 }
 
 // The tracker options of one (log, subset) pair: one random stream per pair,
-// whatever the thread count.
+// whatever the thread count, keyed by the log's and the subset's names, so a
+// pair's numbers do not change when the config lists other subsets.
 track::RunOptions pair_options(const Options& o, const track::RunOptions& base, const std::string& log_file,
                                std::size_t subset_index) {
   track::RunOptions opt = base;
   opt.tracker.cues = o.subsets[subset_index];
   opt.match_radius_m = o.match_radius_m;
   opt.swap_min_frames = o.swap_min_frames;
-  opt.tracker.seed = derive_seed(o.seed, fnv1a(log_file), subset_index);
+  opt.tracker.seed = derive_seed(o.seed, fnv1a(log_file), fnv1a(opt.tracker.cues.name()));
   return opt;
 }
 

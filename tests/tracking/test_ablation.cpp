@@ -104,3 +104,16 @@ TEST_CASE("Ablation batch: resumes after a killed run without redoing pairs; sam
   REQUIRE(one.size() == all.size());
   for (const auto& [name, r] : all) CHECK(one.at(name) == r);
 }
+
+TEST_CASE("Ablation batch: a pair's results do not depend on which other subsets the config lists") {
+  test::TempDir d("ablate-order");
+  make_logs(d);
+  std::ofstream(d.file("two.yaml")) << "base: " << TAGALONG_SOURCE_DIR << "/configs/ablation.yaml\n"
+                                    << "ablation: {subsets: [L+C, C]}\n";
+  const std::string logs = " --logs " + d.file("logs") + " --threads 1";
+  REQUIRE(test::run_tagalong("ablate" + logs + " --config " + d.file("abl.yaml") + " --out " + d.file("a")) == 0);
+  REQUIRE(test::run_tagalong("ablate" + logs + " --config " + d.file("two.yaml") + " --out " + d.file("b")) == 0);
+  const auto a = results(d.file("a")), b = results(d.file("b"));
+  REQUIRE(b.size() == 8);  // 4 logs x 2 subsets
+  for (const auto& [name, r] : b) CHECK(a.at(name) == r);
+}
