@@ -6,7 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -69,6 +71,13 @@ tracking::CueTimes time_frames(const Log& log, track::RunOptions opt, double& wa
 json times_json(const std::string& name, const tracking::CueTimes& t) {
   return {{"name", name}, {"total_ms", t.total_ms()}, {"points_ms", t.points_ms}, {"L_ms", t.L_ms}, {"H_ms", t.H_ms},
           {"C_ms", t.C_ms}, {"fusion_ms", t.fusion_ms}, {"filter_ms", t.filter_ms}};
+}
+
+// One word for /bin/sh, whatever the path holds.
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
 }
 
 int run_bench(const BenchCmd& c) {
@@ -142,25 +151,40 @@ int run_bench(const BenchCmd& c) {
     }
   }
   if (!c.skip_ablation) {
-    // Repeats alternate 1 and 2 threads and the figure takes each one's
-    // fastest run: on a shared machine a single pair of runs moved by
-    // +-0.2x between consecutive idle runs.
+    // Each timed run is the `tagalong ablate` command itself, in a fresh
+    // process, as a user runs it: a second batch inside this process would
+    // start with a warm heap (its pages already faulted in), which favours
+    // the one-thread run and is not what anyone runs. Repeats alternate 1 and
+    // 2 threads and the figure takes each one's fastest run.
+    const fs::path exe = fs::read_symlink("/proc/self/exe");
+    const std::string cfg = (fs::path(c.out) / "ablation-timing.yaml").string();
+    {
+      std::ofstream f(cfg);
+      if (!o.config.empty()) f << "base: " << fs::absolute(o.config).string() << "\n";
+      f << "ablation:\n  subsets: [";
+      for (std::size_t k = 0; k < o.subsets.size(); ++k) f << (k ? ", " : "") << o.subsets[k].name();
+      f << "]\n";
+      if (!f) throw RuntimeError("cannot write " + cfg);
+    }
     std::vector<double> secs[2];
-    std::size_t pairs = 0;
     for (int rep = 0; rep < std::max(1, c.repeats); ++rep)
       for (int t = 1; t <= 2; ++t) {
-        ablation::Options r = o;
-        r.out_dir = (fs::path(c.out) / ("ablation-" + std::to_string(t))).string();
-        fs::remove_all(r.out_dir);
-        r.threads = t;
+        const std::string out_dir = (fs::path(c.out) / ("ablation-" + std::to_string(t))).string();
+        fs::remove_all(out_dir);
+        std::string cmd = shell_quote(exe.string()) + " ablate --logs " + shell_quote(o.logs_dir) + " --config " +
+                          shell_quote(cfg) + " --out " + shell_quote(out_dir) + " --threads " + std::to_string(t);
+        if (hog) cmd += " --model " + shell_quote(c.model);
+        cmd += " > " + shell_quote(out_dir + ".log") + " 2>&1";
         const auto t0 = std::chrono::steady_clock::now();
-        pairs = ablation::run_batch(r).pairs;
+        const int rc = std::system(cmd.c_str());
         secs[t - 1].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        if (rc != 0) throw RuntimeError("bench-tracker: the timed ablation failed (see " + out_dir + ".log): " + cmd);
       }
     const double best1 = *std::min_element(secs[0].begin(), secs[0].end());
     const double best2 = *std::min_element(secs[1].begin(), secs[1].end());
-    std::cout << "(2) ablation: " << pairs << " pairs (" << o.subsets.size() << " subsets), " << secs[0].size()
-              << " runs per thread count, alternating\n| threads | seconds, each run | fastest |\n|---|---|---|\n";
+    std::cout << "(2) ablation: `tagalong ablate` on " << o.logs_dir << ", " << o.subsets.size() << " subsets, "
+              << secs[0].size() << " runs per thread count, alternating, each a fresh process\n"
+              << "| threads | seconds, each run | fastest |\n|---|---|---|\n";
     for (int t = 0; t < 2; ++t) {
       std::cout << "| " << t + 1 << " |";
       for (double v : secs[t]) std::printf(" %.2f", v);
