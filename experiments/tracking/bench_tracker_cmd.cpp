@@ -12,6 +12,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <sys/resource.h>
 
 #include "core/command.hpp"
 #include "core/error.hpp"
@@ -71,6 +72,14 @@ tracking::CueTimes time_frames(const Log& log, track::RunOptions opt, double& wa
 json times_json(const std::string& name, const tracking::CueTimes& t) {
   return {{"name", name}, {"total_ms", t.total_ms()}, {"points_ms", t.points_ms}, {"L_ms", t.L_ms}, {"H_ms", t.H_ms},
           {"C_ms", t.C_ms}, {"fusion_ms", t.fusion_ms}, {"filter_ms", t.filter_ms}};
+}
+
+// CPU seconds (user + sys) of every waited-for child process so far.
+double children_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  auto s = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
 }
 
 // One word for /bin/sh, whatever the path holds.
@@ -166,7 +175,7 @@ int run_bench(const BenchCmd& c) {
       f << "]\n";
       if (!f) throw RuntimeError("cannot write " + cfg);
     }
-    std::vector<double> secs[2];
+    std::vector<double> secs[2], cpu[2];
     for (int rep = 0; rep < std::max(1, c.repeats); ++rep)
       for (int t = 1; t <= 2; ++t) {
         const std::string out_dir = (fs::path(c.out) / ("ablation-" + std::to_string(t))).string();
@@ -175,24 +184,29 @@ int run_bench(const BenchCmd& c) {
                           shell_quote(cfg) + " --out " + shell_quote(out_dir) + " --threads " + std::to_string(t);
         if (hog) cmd += " --model " + shell_quote(c.model);
         cmd += " > " + shell_quote(out_dir + ".log") + " 2>&1";
+        const double cpu0 = children_cpu_s();
         const auto t0 = std::chrono::steady_clock::now();
         const int rc = std::system(cmd.c_str());
         secs[t - 1].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        cpu[t - 1].push_back(children_cpu_s() - cpu0);
         if (rc != 0) throw RuntimeError("bench-tracker: the timed ablation failed (see " + out_dir + ".log): " + cmd);
       }
     const double best1 = *std::min_element(secs[0].begin(), secs[0].end());
     const double best2 = *std::min_element(secs[1].begin(), secs[1].end());
     std::cout << "(2) ablation: `tagalong ablate` on " << o.logs_dir << ", " << o.subsets.size() << " subsets, "
               << secs[0].size() << " runs per thread count, alternating, each a fresh process\n"
-              << "| threads | seconds, each run | fastest |\n|---|---|---|\n";
+              << "| threads | wall s, each run | CPU s (user + sys), each run | fastest wall |\n|---|---|---|---|\n";
     for (int t = 0; t < 2; ++t) {
       std::cout << "| " << t + 1 << " |";
       for (double v : secs[t]) std::printf(" %.2f", v);
+      std::cout << " |";
+      for (double v : cpu[t]) std::printf(" %.2f", v);
       std::printf(" | %.2f |\n", t == 0 ? best1 : best2);
     }
     std::printf("speed-up %.2fx (fastest vs fastest; target >= 1.8x)\n\n", best1 / best2);
     j["ablation"] = {{"seconds_1_thread", best1}, {"seconds_2_threads", best2}, {"speedup", best1 / best2},
-                     {"runs_1_thread", secs[0]}, {"runs_2_threads", secs[1]}};
+                     {"runs_1_thread", secs[0]}, {"runs_2_threads", secs[1]}, {"cpu_s_1_thread", cpu[0]},
+                     {"cpu_s_2_threads", cpu[1]}};
   }
   {
     ablation::Options r = o;
