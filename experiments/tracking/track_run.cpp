@@ -11,21 +11,25 @@
 
 namespace tagalong::track {
 
-cv::Mat decode_frame(const CameraFrame& f, std::size_t index) {
+void decode_frame_into(const CameraFrame& f, std::size_t index, cv::Mat& out) {
   const std::string field = "camera frame " + std::to_string(index);
   const std::size_t px = std::size_t(std::max(0, f.width_px)) * std::size_t(std::max(0, f.height_px));
   if (f.encoding == "bgr8" || f.encoding == "rgb8" || f.encoding == "mono8") {
     const std::size_t ch = f.encoding == "mono8" ? 1 : 3;
     if (px == 0 || f.data.size() != px * ch) throw InputError("", field, "raw image size does not match width x height");
     cv::Mat m(f.height_px, f.width_px, ch == 1 ? CV_8UC1 : CV_8UC3, const_cast<std::uint8_t*>(f.data.data()));
-    cv::Mat out;
-    if (f.encoding == "bgr8") out = m.clone();
+    if (f.encoding == "bgr8") m.copyTo(out);
     else cv::cvtColor(m, out, f.encoding == "rgb8" ? cv::COLOR_RGB2BGR : cv::COLOR_GRAY2BGR);
-    return out;
+    return;
   }
   if (f.data.empty()) throw InputError("", field, "empty image");
-  cv::Mat out = cv::imdecode(f.data, cv::IMREAD_COLOR);
+  cv::imdecode(f.data, cv::IMREAD_COLOR, &out);
   if (out.empty()) throw InputError("", field, "cannot decode " + f.encoding + " image");
+}
+
+cv::Mat decode_frame(const CameraFrame& f, std::size_t index) {
+  cv::Mat out;
+  decode_frame_into(f, index, out);
   return out;
 }
 
@@ -189,16 +193,6 @@ class FrameImages {
 };
 
 }  // namespace
-
-void decode_frame_into(const CameraFrame& f, std::size_t index, cv::Mat& out) {
-  if (f.encoding == "bgr8" || f.encoding == "rgb8" || f.encoding == "mono8") {
-    out = decode_frame(f, index);
-    return;
-  }
-  if (f.data.empty()) throw InputError("", "camera frame " + std::to_string(index), "empty image");
-  cv::imdecode(f.data, cv::IMREAD_COLOR, &out);
-  if (out.empty()) throw InputError("", "camera frame " + std::to_string(index), "cannot decode " + f.encoding + " image");
-}
 
 RunMetrics run_log(const Log& log, const RunOptions& opt, std::vector<FrameRecord>* records, const FrameCallback& cb) {
   if (log.scans.size() < 2) throw InputError(log.info.source_path, "scan", "needs at least two scans");
