@@ -207,3 +207,42 @@ TEST_CASE("A beam grazing the wall it ends on does not clear the wall's cells be
     CHECK(m.log_odds(h.x(), h.y()) > 0.0f);
   }
 }
+
+TEST_CASE("A wall near the far edge of its cells keeps them when beams graze it from passing poses") {
+  // The wall y = 0.997 lies 3 mm below the top of its cell row 39 (y 0.95-1.00,
+  // grid from -1). Seen from a robot driving along x, each scan's hits land
+  // in row 39, and its beams to the wall farther on cross row 39 2.5-4.7 cm
+  // below the wall before they end: at half a cell kept they clear it, and
+  // the wall of the other scans is lost (paper_corridor-1 (seed 3): our poses
+  // 5 mm off drew the corridor's far wall there, 97.0 % of the wall cells left,
+  // the true poses moved by 5 mm 97.0 % too). Kept within a whole cell of the
+  // surface, a beam clears nothing above y = 0.947: no cell of row 39.
+  const double deg = M_PI / 180.0, wall_y = 0.997;
+  LaserScan s;
+  s.angle_min_rad = float(6 * deg);
+  s.angle_increment_rad = float(0.25 * deg);
+  s.range_min_m = 0.05f;
+  s.range_max_m = 30.0f;
+  for (int i = 0; i <= 56; ++i) s.ranges_m.push_back(float(wall_y / std::sin((6 + 0.25 * i) * deg)));  // 6-20 deg
+  s.sanitize();
+  for (const double keep : {0.5, 1.0}) {
+    OccupancyOptions opt;  // 0.05 m cells
+    opt.grazing_keep_cells = keep;
+    LogOddsMap m({-1, -1}, {14, 3}, opt);
+    std::set<std::pair<int, int>> hit;
+    for (int k = 0; k < 20; ++k) {
+      const Pose2 p(0.07 * k, 0, 0);
+      m.integrate(s, p);
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const Eigen::Vector2i c = m.cell_of(p * s.point(i));
+        REQUIRE(c.y() == 39);
+        hit.insert({c.x(), c.y()});
+      }
+    }
+    const OccupancyGrid g = m.static_map();
+    std::size_t lost = 0;
+    for (const auto& [x, y] : hit) lost += g.at(x, y) != Cell::Occupied;
+    if (keep < 1.0) CHECK(lost > hit.size() / 4);
+    else CHECK(lost == 0);
+  }
+}
