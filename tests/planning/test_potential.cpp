@@ -249,6 +249,20 @@ TEST_CASE("multigrid: the disc's analytic potential, equal to the direct solve, 
   CHECK(same);
 }
 
+TEST_CASE("multigrid on a map small enough for one level (the coarsest solve is level 0) equals the direct solve") {
+  // 9 x 9 free cells with a wall: fewer unknowns than the coarsest level's
+  // size, so the hierarchy is level 0 alone and its dense LU solves it.
+  FreeMask m = all_free(9, 9);
+  for (int y = 0; y < 7; ++y) block(m, 4, y);
+  SolveStats st;
+  const LogPotential pot = solve_multigrid(m, {1, 1}, PlanningOptions{}, &st);
+  CHECK(st.residual <= 1e-6);
+  CHECK(max_residual(m, pot) <= 1e-6);
+  bool same = false;
+  CHECK(rel_diff(pot, solve_direct(m, {1, 1}), same) < 1e-6);
+  CHECK(same);
+}
+
 TEST_CASE("multigrid: the 3000-cell one-wide corridor decays at -ln(2 - sqrt 3) per cell and the descent arrives") {
   const int len = 3000;
   FreeMask m = all_free(len + 2, 3);

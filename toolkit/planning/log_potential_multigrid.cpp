@@ -108,7 +108,7 @@ struct Level {
   std::vector<int> agg;             // node -> node of the next level
   std::vector<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
   std::vector<int> bx, by;          // block coordinates at this level
-  std::vector<double> x, b, r, y, w1, v2, w2, b0;   // scratch
+  std::vector<double> x, b, y, w1, v2, w2, b0;   // scratch
 };
 
 // TAGALONG_MG_TRACE=1 in the environment prints each Newton step to stderr.
@@ -142,20 +142,32 @@ struct SetupScratch {
   std::vector<int> parent, id_of_root, cptr, child, fill, buf;
 };
 
+// Level l >= 1's rows as coarsen() reads them: CSR.
+struct CsrRows {
+  const Level& f;
+  int nnz() const { return f.ptr[f.n]; }
+  template <class Fn>
+  void row(int i, Fn fn) const {
+    for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) fn(p, f.col[p]);
+  }
+};
+
 // Aggregates of `f` (components of each 2x2 block of its nodes) and the
 // coarse level's sparsity with the nnz map, into `c` (whose vectors are
-// reused: clear() and assign() keep their capacity).
-void coarsen(Level& f, Level& c, SetupScratch& sc, int shift) {
+// reused: clear() and assign() keep their capacity). `rows` gives f's
+// pattern: row(i, fn) calls fn(p, j) for the entries p (positions in f's
+// value array, contiguous from 0 to nnz()) of row i, j their columns.
+template <class Rows>
+void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) {
   std::vector<int>& parent = sc.parent;
   parent.resize(f.n);
   std::iota(parent.begin(), parent.end(), 0);
   for (int i = 0; i < f.n; ++i)
-    for (int p = f.ptr[i]; p < f.ptr[i + 1]; ++p) {
-      const int j = f.col[p];
-      if (j == i || (f.bx[i] >> shift) != (f.bx[j] >> shift) || (f.by[i] >> shift) != (f.by[j] >> shift)) continue;
+    rows.row(i, [&](int, int j) {
+      if (j == i || (f.bx[i] >> shift) != (f.bx[j] >> shift) || (f.by[i] >> shift) != (f.by[j] >> shift)) return;
       const int a = find_root(parent, i), b = find_root(parent, j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
+    });
   c.n = 0;
   c.bx.clear();
   c.by.clear();
@@ -185,22 +197,22 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift) {
   for (int i = 0; i < f.n; ++i) child[fill[f.agg[i]]++] = i;
   c.ptr.assign(c.n + 1, 0);
   c.diag.assign(c.n, -1);
-  c.col.reserve(f.col.size() / 2);
-  f.cmap.resize(f.col.size());
+  c.col.reserve(rows.nnz() / 2);
+  f.cmap.resize(rows.nnz());
   std::vector<int>& pos = sc.buf;  // coarse node -> its position in the current row, or < the row's start
   pos.assign(c.n, -1);
   for (int I = 0; I < c.n; ++I) {
     const int base = int(c.col.size());
     for (int q = cptr[I]; q < cptr[I + 1]; ++q)
-      for (int p = f.ptr[child[q]]; p < f.ptr[child[q] + 1]; ++p) {
-        const int J = f.agg[f.col[p]];
+      rows.row(child[q], [&](int p, int j) {
+        const int J = f.agg[j];
         if (pos[J] < base) {
           pos[J] = int(c.col.size());
           if (J == I) c.diag[I] = pos[J];
           c.col.push_back(J);
         }
         f.cmap[p] = pos[J];
-      }
+      });
     c.ptr[I + 1] = int(c.col.size());
   }
   c.val.assign(c.col.size(), 0.0);
@@ -226,22 +238,23 @@ void gauss_seidel(Level& L, bool forward) {
   }
 }
 
-void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
+// Row i of A x on a coarse level.
+inline double row_product(const Level& L, const double* x, int i) {
   constexpr int H = Level::kHead;
   static_assert(H == 4, "the loops below are written out for four");
-  const int* ec = L.ecol.data();
-  const float* ev = L.evals.data();
-  for (int i = 0; i < L.n; ++i) {
-    const int* c = ec + std::size_t(H) * i;
-    const float* v = ev + std::size_t(H) * i;
-    double s = L.dval[i] * x[i];
-    s += double(v[0]) * x[c[0]];
-    s += double(v[1]) * x[c[1]];
-    s += double(v[2]) * x[c[2]];
-    s += double(v[3]) * x[c[3]];
-    for (int p = L.optr[i]; p < L.optr[i + 1]; ++p) s += double(L.oval[p]) * x[L.ocol[p]];
-    y[i] = s;
-  }
+  const int* c = L.ecol.data() + std::size_t(H) * i;
+  const float* v = L.evals.data() + std::size_t(H) * i;
+  double s = L.dval[i] * x[i];
+  s += double(v[0]) * x[c[0]];
+  s += double(v[1]) * x[c[1]];
+  s += double(v[2]) * x[c[2]];
+  s += double(v[3]) * x[c[3]];
+  for (int p = L.optr[i]; p < L.optr[i + 1]; ++p) s += double(L.oval[p]) * x[L.ocol[p]];
+  return s;
+}
+
+void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
+  for (int i = 0; i < L.n; ++i) y[i] = row_product(L, x.data(), i);
 }
 
 // The finest level as the cycle sees it: Newton's Jacobian has a unit
@@ -253,6 +266,24 @@ void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) 
 struct FineRow {
   int nb[4];
   float w[4];
+};
+
+// Level 0's pattern as coarsen() reads it: five entries a row, the
+// diagonal (position 5k) then the four neighbours of fine[k] (5k + 1 + q),
+// the row itself where there is none (weight 0; its Galerkin image is the
+// aggregate's diagonal, which a row's own diagonal puts first, so the coarse
+// pattern and sums are those of the compact rows). Why five always: the
+// Galerkin product's loop then has no branch per entry; and implicit,
+// because a CSR copy of `fine`'s columns was 4.7 MB of fresh pages a
+// 512x512 map.
+struct FineRows {
+  const std::vector<FineRow>& fine;
+  int nnz() const { return 5 * int(fine.size()); }
+  template <class Fn>
+  void row(int k, Fn fn) const {
+    fn(5 * k, k);
+    for (int q = 0; q < 4; ++q) fn(5 * k + 1 + q, fine[k].nb[q]);
+  }
 };
 
 void gauss_seidel_fine(const std::vector<FineRow>& A, const std::vector<double>& b, std::vector<double>& x, bool forward) {
@@ -293,10 +324,11 @@ struct MultigridCache : SolverCache {
   // fresh pages, and page faults cost more than the arithmetic on this kind
   // of machine (~3 ns a byte). So every vector that can share storage does:
   // BiCGStab's shadow residual is rhs (r0 = rhs from delta = 0), its two
-  // preconditioned vectors are never live together (ph_ holds both), level
+  // preconditioned vectors are never live together (ph_ holds both), its
+  // s = r - alpha v is formed in r's storage (r is dead until r = s - omega t), level
   // 0's x and b are the caller's vectors swapped in (precondition), and
   // Newton's undo copy lives in v_ (dead between two linear solves).
-  std::vector<double> r_, p_, v_, ph_, s_, t_;
+  std::vector<double> r_, p_, v_, ph_, t_;
   // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
   SetupScratch setup;
   std::vector<int> order, bucket_head, bucket_next, bucket_item;
@@ -322,15 +354,12 @@ struct MultigridCache : SolverCache {
     if (levels.empty()) levels.emplace_back();
     Level& L = levels[0];
     L.n = n;
+    // Level 0 keeps no CSR: its pattern is `fine` (FineRows). coarsen()
+    // and the Galerkin product see it as five entries a row, 5k + q (see
+    // FineRows).
+    L.ptr.clear();
     L.col.clear();
-    // Level 0's pattern has five entries a row: the diagonal, then fine[k]'s
-    // four neighbours, the row itself where there is none (weight 0; its
-    // Galerkin image is the aggregate's diagonal, which a row's own diagonal
-    // puts first, so the coarse pattern and sums are those of the compact
-    // rows). Why: the Galerkin product's loop then has no branch per entry.
-    L.col.reserve(5 * std::size_t(n));
-    L.ptr.assign(n + 1, 0);
-    L.diag.clear();  // level 0's row k is its diagonal at ptr[k], then its neighbours in fine[k]'s order
+    L.diag.clear();
     L.bx.resize(n);
     L.by.resize(n);
     fine.resize(n);
@@ -338,16 +367,13 @@ struct MultigridCache : SolverCache {
       const int c = cell_of[k], ix = c % width, iy = c / width;
       L.bx[k] = ix;
       L.by[k] = iy;
-      L.col.push_back(k);
       const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
       for (int q = 0; q < 4; ++q) {
         const int jx = ix + d[q][0], jy = iy + d[q][1];
         fine[k].nb[q] = k;  // none: the row itself with weight 0
         fine[k].w[q] = 0.0f;
         if (mask.in_bounds(jx, jy) && index[jy * width + jx] >= 0) fine[k].nb[q] = index[jy * width + jx];
-        L.col.push_back(fine[k].nb[q]);
       }
-      L.ptr[k + 1] = int(L.col.size());
     }
     L.val.clear();  // level 0's values live in fine / fine_wd
     fine_wd.assign(n, {0.0, 0.0, 0.0, 0.0});
@@ -368,9 +394,12 @@ struct MultigridCache : SolverCache {
     std::size_t count = 1;
     for (; levels[count - 1].n > kCoarsest && count < 40; ++count) {
       if (levels.size() <= count) levels.emplace_back();
-      coarsen(levels[count - 1], levels[count], setup, 1);
-      if (double(levels[count - 1].n) / levels[count].n < kMinCoarsening)
-        coarsen(levels[count - 1], levels[count], setup, 2);
+      auto coarsen_from = [&](int shift) {
+        if (count == 1) coarsen(levels[0], levels[1], setup, shift, FineRows{fine});
+        else coarsen(levels[count - 1], levels[count], setup, shift, CsrRows{levels[count - 1]});
+      };
+      coarsen_from(1);
+      if (double(levels[count - 1].n) / levels[count].n < kMinCoarsening) coarsen_from(2);
     }
     levels.resize(count);
     for (std::size_t l = 1; l < levels.size(); ++l) {
@@ -397,19 +426,20 @@ struct MultigridCache : SolverCache {
     // memory is page faults: ~10 us a page on this machine).
     for (std::size_t l = 0; l < levels.size(); ++l) {
       Level& lv = levels[l];
-      if (l > 0) lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.r.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
+      if (l > 0) lv.x.assign(lv.n, 0.0), lv.b.assign(lv.n, 0.0), lv.y.assign(lv.n, 0.0), lv.w1.assign(lv.n, 0.0), lv.v2.assign(lv.n, 0.0), lv.w2.assign(lv.n, 0.0), lv.b0.assign(lv.n, 0.0);
     }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
     rhs.assign(n, 0.0);
     diag_shift.assign(n, 0.0);
-    for (auto* v : {&r_, &p_, &v_, &ph_, &s_, &t_}) v->assign(n, 0.0);
+    for (auto* v : {&r_, &p_, &v_, &ph_, &t_}) v->assign(n, 0.0);
     reach.reserve(std::size_t(width) * height);  // untouched until a re-solve: no pages yet
     stack.reserve(std::size_t(n) + 1);
     if (trace_enabled()) {
       std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
                    tc - tb, thread_cpu_ms() - tc);
-      for (const Level& lv : levels) std::fprintf(stderr, " %d (%zu)", lv.n, lv.col.size());
+      for (std::size_t l = 0; l < levels.size(); ++l)
+        std::fprintf(stderr, " %d (%zu)", levels[l].n, l == 0 ? 5 * std::size_t(n) : levels[l].col.size());
       std::fprintf(stderr, "\n");
     }
   }
@@ -565,8 +595,15 @@ struct MultigridCache : SolverCache {
     const Level& cl = levels.back();
     Eigen::MatrixXd& A = coarse_dense;
     A.setZero(cl.n, cl.n);
-    for (int i = 0; i < cl.n; ++i)
-      for (int p = cl.ptr[i]; p < cl.ptr[i + 1]; ++p) A(i, cl.col[p]) = cl.val[p];
+    if (levels.size() == 1) {  // a map of at most kCoarsest unknowns: level 0 itself, from its rows
+      for (int i = 0; i < cl.n; ++i) {
+        A(i, i) = 1.0;  // J's unit diagonal; an inactive row is an identity row (its weights are 0)
+        for (int q = 0; q < 4; ++q) A(i, fine[i].nb[q]) += fine_wd[i][q];
+      }
+    } else {
+      for (int i = 0; i < cl.n; ++i)
+        for (int p = cl.ptr[i]; p < cl.ptr[i + 1]; ++p) A(i, cl.col[p]) = cl.val[p];
+    }
     coarse_lu.compute(A);
   }
 
@@ -590,8 +627,7 @@ struct MultigridCache : SolverCache {
       }
     } else {
       gauss_seidel(L, true);
-      spmv(L, L.x, L.r);
-      for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - L.r[i];
+      for (int i = 0; i < L.n; ++i) C.b[L.agg[i]] += L.b[i] - row_product(L, L.x.data(), i);  // restrict b - A x
     }
     if (l + 2 < levels.size()) kcycle(l + 1);
     else vcycle(l + 1);  // the coarsest level: an exact solve
@@ -687,7 +723,8 @@ struct MultigridCache : SolverCache {
   template <class Done>
   int solve_step(Done done, int max_it) {
     const int n = levels[0].n;
-    auto &r = r_, &p = p_, &v = v_, &ph = ph_, &s = s_, &sh = ph_, &t = t_;
+    // s = r - alpha v overwrites r (r is not read again before r = s - omega t).
+    auto &r = r_, &p = p_, &v = v_, &ph = ph_, &s = r_, &sh = ph_, &t = t_;
     const std::vector<double>& rhat = rhs;
     for (int i = 0; i < n; ++i) r[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
     converged = true;
