@@ -193,6 +193,11 @@ mapping:
     max_keyframes: 6          # the nearest 6 old keyframes (all within 3 m, gain 1: return_obstacle-3 3 person cells)
     gain: 0.5                 # share of each correction taken: its heading noise (+-0.1-0.25 deg) is the drift's size.
                               # 1.0: seed 1 walls mean 99.73 %, ATE 0.0132 m (paper_corridor-10 0.042); 0.3: seed 1 99.75 %, seed 2 99.84 %
+    changed_margin_m: 0.15    # points of either view this far inside the other side's seen-free space changed between the passes: left out
+                              # (return_obstacle's bin, seen on the way back only, pulled a revisit of return_obstacle-9 (seed 5) 4 cm along the
+                              # corridor). Seeds 1-5 + 7 scenarios, 0 -> 0.15: 75 of 77 both, return_obstacle-9 person cells 2 -> 1, ICP ATE mean
+                              # 0.0086 -> 0.0082 m (return_obstacle-1 0.022 -> 0.009, -3 0.026 -> 0.018; worse: return_obstacle-5 (seed 3)
+                              # 0.007 -> 0.013); only return_obstacle logs change. 0.3: the same but seed 1 ATE 0.0073 -> 0.0076 m
   points:
     max_range_m: 30.0         # farther returns are too sparse to match
     normal_half_window: 3     # line fit over 7 neighbouring beams

@@ -54,3 +54,26 @@ TEST_CASE("A match turned into the walls lays more points in seen-free space tha
   CHECK_FALSE(more_in_free_space(ref, cur, turned, truth, 10));
   CHECK_FALSE(more_in_free_space(ref, cur, truth, truth, 0));  // equal counts: not more
 }
+
+TEST_CASE("A single point is in seen-free space where the three beams around it passed beyond it") {
+  scene::ScanSpec spec;  // 361 beams over 180 deg (0.5 deg apart), 8 m, no noise
+  // A wall 4 m ahead over +-45 deg: in front of it (by more than the margin)
+  // is seen free, behind it and beyond the wall's ends (no return) is not.
+  const ScanPoints ref = prepare_scan(scene::cast_scan(wall_at(4.0, 4.0), Pose2(), spec));
+  CHECK(in_seen_free_space(ref, {2.0, 0.0}));
+  CHECK(in_seen_free_space(ref, {3.8, 0.0}));         // 0.2 m in front: beyond the 0.15 m margin
+  CHECK_FALSE(in_seen_free_space(ref, {3.9, 0.0}));   // 0.1 m in front: within it
+  CHECK(in_seen_free_space(ref, {3.9, 0.0}, 0.05));   // with a 5 cm margin: free
+  CHECK_FALSE(in_seen_free_space(ref, {5.0, 0.0}));   // behind the wall
+  CHECK_FALSE(in_seen_free_space(ref, {1.0, 3.0}));   // 71.6 deg: no return there
+  CHECK_FALSE(in_seen_free_space(ref, {-1.0, 0.0}));  // behind the sensor: outside the field of view
+  // The mount places the sensor: a point given in the base frame is looked
+  // up from the sensor, here 0.5 m ahead of the base (the wall 3.5 m from
+  // the sensor, 4 m from the base).
+  LaserScan mounted = scene::cast_scan(wall_at(4.0, 4.0), Pose2(0.5, 0, 0), spec);
+  mounted.mount = Pose2(0.5, 0, 0);
+  const ScanPoints m = prepare_scan(mounted);
+  CHECK(in_seen_free_space(m, {3.8, 0.0}));
+  CHECK_FALSE(in_seen_free_space(m, {3.9, 0.0}));
+  CHECK_FALSE(in_seen_free_space(m, {0.3, 0.0}));     // behind the sensor, in front of the base
+}

@@ -78,6 +78,7 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.revisit.min_inlier_fraction == d.revisit.min_inlier_fraction);
   CHECK(o.revisit.max_keyframes == d.revisit.max_keyframes);
   CHECK(o.revisit.gain == d.revisit.gain);
+  CHECK(o.revisit.changed_margin_m == d.revisit.changed_margin_m);
   CHECK(o.weak_overlay_score == d.weak_overlay_score);
   CHECK(o.weak_overlay_max_correction_deg == d.weak_overlay_max_correction_deg);
 
@@ -110,7 +111,7 @@ TEST_CASE("every grid and score key the config accepts is read, not silently ign
   CHECK(ok.degenerate_rematch_turn_deg == 3);
   CHECK(ok.match_free_space_margin == -1);
   const ConfigReader rv(YAML::Load("{revisit: {min_path_m: 4, radius_m: 2, max_correction_m: 0.1, max_correction_deg: 0.5,"
-                                   " min_inlier_fraction: 0.7, max_keyframes: 3, gain: 0.25}}"), "x.yaml", "mapping");
+                                   " min_inlier_fraction: 0.7, max_keyframes: 3, gain: 0.25, changed_margin_m: 0}}"), "x.yaml", "mapping");
   const MappingOptions orv = MappingOptions::from_yaml(rv);
   CHECK(orv.revisit.min_path_m == 4);
   CHECK(orv.revisit.radius_m == 2);
@@ -119,8 +120,10 @@ TEST_CASE("every grid and score key the config accepts is read, not silently ign
   CHECK(orv.revisit.min_inlier_fraction == 0.7);
   CHECK(orv.revisit.max_keyframes == 3);
   CHECK(orv.revisit.gain == 0.25);
+  CHECK(orv.revisit.changed_margin_m == 0);
   for (const char* bad : {"{revisit: {radius_m: 0}}", "{revisit: {max_keyframes: 0}}", "{revisit: {min_inlier_fraction: 1.5}}",
-                          "{revisit: {max_correction_deg: -1}}", "{revisit: {radius: 2}}", "{revisit: {gain: 0}}"})
+                          "{revisit: {max_correction_deg: -1}}", "{revisit: {radius: 2}}", "{revisit: {gain: 0}}",
+                          "{revisit: {changed_margin_m: -0.1}}"})
     CHECK_THROWS_AS(MappingOptions::from_yaml(ConfigReader(YAML::Load(bad), "x.yaml", "mapping")), InputError);
   const ConfigReader kneg(YAML::Load("{keyframe_trans_m: -0.1}"), "x.yaml", "mapping");
   CHECK_THROWS_AS(MappingOptions::from_yaml(kneg), InputError);

@@ -304,3 +304,47 @@ TEST_CASE("turned_odometry_seed turns the odometry's translation by half its hea
   CHECK(same.x_m == doctest::Approx(odo.x_m).epsilon(1e-12));
   CHECK(same.y_m == doctest::Approx(odo.y_m).epsilon(1e-12));
 }
+
+TEST_CASE("A box that appeared between the passes leaves the revisit match to the static world") {
+  // A corridor 2 m wide along x from x = 0 (end wall) to x = 10 (end wall),
+  // like return_obstacle: out from x = 1 to 8 facing +x, a turn on the spot,
+  // back to x = 1 facing -x, with a box (0.5 x 0.4 m) standing on the way
+  // back at x = 3.75-4.25 that the outward pass saw through. Odometry and
+  // scans are exact: every keyframe is where it should be. The box's points
+  // lie in the old keyframes' seen-free space and are left out of the
+  // revisit match (revisit.changed_margin_m); the walls are not, and the
+  // keyframes of the way back are still placed by the old ones, within
+  // 2 mm. (return_obstacle-9, seed 5, where the box's face pulled a revisit
+  // 4 cm along the corridor, has range noise and drift this scene lacks:
+  // here the match is right either way.)
+  scene::MadeScene out;
+  out.walls.push_back({{0, -1}, {10, -1}});
+  out.walls.push_back({{0, 1}, {10, 1}});
+  out.walls.push_back({{0, -1}, {0, 1}});
+  out.walls.push_back({{10, -1}, {10, 1}});
+  scene::MadeScene back = out;
+  back.add_box(3.75, -0.2, 4.25, 0.2);
+  scene::ScanSpec spec;
+  spec.range_max_m = 30.0;
+  Log log;
+  std::vector<Pose2> truth;
+  for (int i = 0; i <= 70; ++i) truth.emplace_back(1.0 + 0.1 * i, 0.6, 0.0);  // along the left side, clear of the box
+  for (int i = 1; i <= 18; ++i) truth.emplace_back(8.0, 0.6, 10 * kDeg * i);
+  for (int i = 1; i <= 70; ++i) truth.emplace_back(8.0 - 0.1 * i, 0.6, M_PI);
+  const std::size_t way_back = 71 + 18;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    log.reference_poses.push_back(truth[k]);
+    log.scan_odometry.push_back(truth[k]);
+    log.scans.push_back(scene::cast_scan(k < way_back ? out : back, truth[k], spec));
+  }
+  MappingOptions opt;
+  REQUIRE(opt.revisit.changed_margin_m > 0);
+  const TrajectoryResult t = build_trajectory(log, Matcher::PlIcp, opt);
+  std::size_t placed = 0;
+  for (std::size_t k = way_back; k < truth.size(); ++k) {
+    placed += t.reports[k].revisited_scan >= 0;
+    const Pose2 e = truth[0].between(truth[k]).inverse() * t.poses[0].between(t.poses[k]);
+    CHECK(e.translation().norm() < 0.002);
+  }
+  CHECK(placed >= 3);
+}

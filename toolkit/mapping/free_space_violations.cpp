@@ -5,26 +5,41 @@
 namespace tagalong::mapping {
 namespace {
 
+// Whether the point `s` (in `seer`'s sensor frame) is in its field of view
+// (beams j-1..j+1 exist), and whether it lies in its seen-free space.
+struct Seen {
+  bool in_view = false, free = false;
+};
+Seen seen_from(const ScanPoints& seer, const Eigen::Vector2d& s, double margin_m) {
+  Seen out;
+  if (seer.beams < 3 || !(std::abs(seer.angle_increment_rad) > 0)) return out;
+  const double r = s.norm();
+  const int j = int(std::lround((std::atan2(s.y(), s.x()) - seer.angle_min_rad) / seer.angle_increment_rad));
+  if (j < 1 || j + 1 >= seer.beams) return out;
+  out.in_view = true;
+  // A beam's return, or -1 where it had none that counts (invalid, too far).
+  auto range_of = [&](int i) { const int k = seer.point_of_beam[i]; return k < 0 ? -1.0 : double(seer.range_m[k]); };
+  out.free = true;
+  for (int d = -1; d <= 1 && out.free; ++d) out.free = range_of(j + d) > r + margin_m;
+  return out;
+}
+
 // `pts` (moved by `motion` into `seer`'s base frame) against `seer`'s beams.
 void one_way(const ScanPoints& seer, const ScanPoints& pts, const Pose2& motion, double margin_m,
              FreeSpaceViolations& out) {
-  if (seer.beams < 3 || !(std::abs(seer.angle_increment_rad) > 0)) return;
   const Pose2 to_sensor = seer.mount.inverse() * motion;
-  // A beam's return, or -1 where it had none that counts (invalid, too far).
-  auto range_of = [&](int j) { const int k = seer.point_of_beam[j]; return k < 0 ? -1.0 : double(seer.range_m[k]); };
   for (const auto& q : pts.pts) {
-    const Eigen::Vector2d s = to_sensor * q;
-    const double r = s.norm();
-    const int j = int(std::lround((std::atan2(s.y(), s.x()) - seer.angle_min_rad) / seer.angle_increment_rad));
-    if (j < 1 || j + 1 >= seer.beams) continue;
-    ++out.checked;
-    bool passed = true;
-    for (int d = -1; d <= 1 && passed; ++d) passed = range_of(j + d) > r + margin_m;
-    if (passed) ++out.violations;
+    const Seen s = seen_from(seer, to_sensor * q, margin_m);
+    out.checked += s.in_view;
+    out.violations += s.free;
   }
 }
 
 }  // namespace
+
+bool in_seen_free_space(const ScanPoints& seer, const Eigen::Vector2d& p, double margin_m) {
+  return seen_from(seer, seer.mount.inverse() * p, margin_m).free;
+}
 
 FreeSpaceViolations free_space_violations(const ScanPoints& reference, const ScanPoints& current, const Pose2& motion,
                                           double margin_m) {

@@ -25,6 +25,11 @@ struct FreeSpaceViolations {
 FreeSpaceViolations free_space_violations(const ScanPoints& reference, const ScanPoints& current, const Pose2& motion,
                                           double margin_m = 0.15);
 
+// Whether the point `p` (in `seer`'s base frame) lies in `seer`'s seen-free
+// space: on the bearing of beam j, beams j-1, j and j+1 all returned from
+// beyond its range + margin_m. False outside the field of view.
+bool in_seen_free_space(const ScanPoints& seer, const Eigen::Vector2d& p, double margin_m = 0.15);
+
 // Whether `motion` lays more than `margin` more points in seen-free space
 // than `seed` does (MappingOptions::match_free_space_margin).
 bool more_in_free_space(const ScanPoints& reference, const ScanPoints& current, const Pose2& seed, const Pose2& motion,

@@ -106,7 +106,8 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   if (!(o.fusion.slide_sd_ratio == 0 || o.fusion.slide_sd_ratio >= 1))
     f.fail("slide_sd_ratio", "must be 0 (off) or at least 1");
   const ConfigReader rv = c.child("revisit");
-  rv.allow_only({"min_path_m", "radius_m", "max_correction_m", "max_correction_deg", "min_inlier_fraction", "max_keyframes", "gain"});
+  rv.allow_only({"min_path_m", "radius_m", "max_correction_m", "max_correction_deg", "min_inlier_fraction", "max_keyframes", "gain",
+                 "changed_margin_m"});
   rv.get("gain", o.revisit.gain);
   if (!(o.revisit.gain > 0 && o.revisit.gain <= 1)) rv.fail("gain", "must be in (0, 1]");
   rv.get("max_keyframes", o.revisit.max_keyframes);
@@ -116,6 +117,8 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   rv.get("max_correction_m", o.revisit.max_correction_m);
   rv.get("max_correction_deg", o.revisit.max_correction_deg);
   rv.get("min_inlier_fraction", o.revisit.min_inlier_fraction);
+  rv.get("changed_margin_m", o.revisit.changed_margin_m);
+  if (!(o.revisit.changed_margin_m >= 0)) rv.fail("changed_margin_m", "must be non-negative (0: off)");
   if (std::isnan(o.revisit.min_path_m)) rv.fail("min_path_m", "must be a number (negative: off)");
   if (!(o.revisit.radius_m > 0)) rv.fail("radius_m", "must be positive");
   if (!(o.revisit.max_correction_m > 0)) rv.fail("max_correction_m", "must be positive");

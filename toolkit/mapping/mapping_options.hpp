@@ -23,6 +23,10 @@ struct RevisitOptions {
   double min_inlier_fraction = 0.6;  // the match against it at least this good
   int max_keyframes = 6;             // the nearest this many old keyframes make the virtual scan
   double gain = 0.5;                 // share of the match's correction taken (its noise is about the drift's size)
+  // Points of either view lying this far inside space the other side's
+  // laser saw through (mapping/free_space_violations.hpp) changed between
+  // the passes and are left out of the match; 0: none.
+  double changed_margin_m = 0.15;
 };
 
 struct MappingOptions {

@@ -128,10 +128,19 @@ bool revisit(const OldKeys& old_keys, const LaserScan& like, const ScanPoints& c
   std::partial_sort(near.begin(), near.begin() + long(keep), near.end(),
                     [](const auto& a, const auto& b) { return a.first < b.first; });
   near.resize(keep);
+  // What changed between the passes is no part of either view: an old point
+  // where the new keyframe's laser now sees through (something since gone),
+  // and a new point where an old keyframe's laser saw through (something
+  // since come: return_obstacle's bin, seen on the way back only; in a
+  // corridor its face is all that pins the length, and matched to nothing
+  // of the old passes it pulled return_obstacle-9 (seed 5) 4 cm along it).
+  const double changed_m = rv.changed_margin_m;
+  const Pose2 to_base = here.inverse();
   for (const auto& [d, op] : near) {
     const auto& o = *op;
-    const Pose2 t = to_sensor * res.poses[o.k];
+    const Pose2 t = to_sensor * res.poses[o.k], b = to_base * res.poses[o.k];
     for (const auto& p : o.pts.pts) {
+      if (changed_m > 0 && in_seen_free_space(cur, b * p, changed_m)) continue;
       const Eigen::Vector2d q = t * p;
       const long j = std::lround((std::atan2(q.y(), q.x()) - like.angle_min_rad) / inc);
       if (j < 0 || j >= long(v.size())) continue;
@@ -141,13 +150,30 @@ bool revisit(const OldKeys& old_keys, const LaserScan& like, const ScanPoints& c
   for (auto& r : v.ranges_m)
     if (!std::isfinite(r)) r = like.range_max_m;
   v.sanitize();
+  std::optional<ScanPoints> same;  // cur without the points that came since
+  if (changed_m > 0) {
+    LaserScan now = like;
+    if (now.valid.size() != now.size()) now.valid.assign(now.size(), 1);
+    std::size_t came = 0;
+    for (std::size_t i = 0; i < cur.size(); ++i)
+      for (const auto& [d, op] : near)
+        if (in_seen_free_space(op->pts, res.poses[op->k].between(here) * cur.pts[i], changed_m)) {
+          now.valid[std::size_t(cur.beam[i])] = 0;
+          ++came;
+          break;
+        }
+    if (came > 0) same = prepare_scan(now, opt.points);
+  }
+  const ScanPoints& cur_same = same ? *same : cur;
   const ScanPoints old_view = prepare_scan(v, opt.points);
-  if (int(old_view.size()) < opt.icp.min_correspondences) return false;
-  const PlIcpResult r = match_plicp(old_view, cur, Pose2(), opt.icp);
+  if (int(old_view.size()) < opt.icp.min_correspondences || int(cur_same.size()) < opt.icp.min_correspondences)
+    return false;
+  const PlIcpResult r = match_plicp(old_view, cur_same, Pose2(), opt.icp);
   if (!r.ok || r.inlier_fraction < rv.min_inlier_fraction) return false;
   if (r.motion.translation().norm() > rv.max_correction_m || std::abs(r.motion.theta_rad) > rv.max_correction_deg * kDeg)
     return false;
-  if (opt.match_free_space_margin >= 0 && more_in_free_space(old_view, cur, Pose2(), r.motion, opt.match_free_space_margin))
+  if (opt.match_free_space_margin >= 0 &&
+      more_in_free_space(old_view, cur_same, Pose2(), r.motion, opt.match_free_space_margin))
     return false;
   const Pose2 part(rv.gain * r.motion.x_m, rv.gain * r.motion.y_m, rv.gain * r.motion.theta_rad);
   res.poses[k] = here * part;
@@ -204,9 +230,10 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
     for (std::size_t k = 0; k < n; ++k) {
       const double t0 = thread_cpu_ms();
       const std::vector<Eigen::Vector2d> people = tracked_people ? tracked_people(k) : std::vector<Eigen::Vector2d>{};
-      ScanPoints cur = people.empty() ? prepare_scan(log.scans[k], opt.points)
-                                      : prepare_scan(without_people(log.scans[k], people, opt.grid.followed_person_radius_m),
-                                                     opt.points);
+      std::optional<LaserScan> seen;  // the scan without the tracked people's beams, when there are any
+      if (!people.empty()) seen = without_people(log.scans[k], people, opt.grid.followed_person_radius_m);
+      const LaserScan& scan_k = seen ? *seen : log.scans[k];
+      ScanPoints cur = prepare_scan(scan_k, opt.points);
       bool new_key = k == 0;
       if (k > 0) {
         PairReport& rep = res.reports[k];
@@ -369,7 +396,7 @@ TrajectoryResult build_trajectory(const Log& log, Matcher matcher, const Mapping
         path_m += res.increments[k].translation().norm();
         if (new_key && matcher == Matcher::PlIcp && opt.revisit.min_path_m >= 0 && int(cur.size()) >= opt.icp.min_correspondences) {
           const double t1 = thread_cpu_ms();
-          if (revisit(old_keys, log.scans[k], cur, k, path_m, res, opt)) ++res.revisits;
+          if (revisit(old_keys, scan_k, cur, k, path_m, res, opt)) ++res.revisits;
           ms += thread_cpu_ms() - t1;
         }
       }
