@@ -261,8 +261,18 @@ void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) 
 // diagonal and at most four off-diagonal entries a row, so a row is its four
 // neighbour unknowns (the row itself, with weight 0, where there is none) and
 // the entries in float. Why not the CSR level: half the bytes a row and no
-// indirection, on the level that is half of every cycle's work; float is
-// enough for a preconditioner (the Krylov product stays in double).
+// indirection, on the level that is half of every cycle's work. The Krylov
+// product (apply_a) uses the same float weights in double arithmetic: the
+// operator it solves with is J rounded to float (relative 6e-8 per entry),
+// which moves a linear round's solution by a log-space residual of ~6e-8
+// times |phi - 1| (itself ~ the switch residual 1e-2), far below the 1e-6
+// that the exact evaluate() then checks; Newton's steps only need a good
+// direction. Why not a double copy: 6.3 MB of fresh pages on a 512x512 map
+// and 32 B more written a row by every evaluate (measured, --threads 1,
+// alternated: cold solve 420/422/437 -> 401/396/420 ms CPU on rooms/8room_000,
+// 448/453/435 -> 423/419/422 on random512-10-0; maze512-1-0 7 -> 8 BiCGStab its,
+// CPU the same; the largest relative difference to the direct solve the same
+// to three digits on the five default maps, e.g. 2.795e-9 -> 2.794e-9 on rooms).
 struct FineRow {
   int nb[4];
   float w[4];
@@ -307,10 +317,6 @@ struct MultigridCache : SolverCache {
   std::vector<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
   std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
-  // Level 0's off-diagonal entries in double (same neighbours as `fine`, unit
-  // diagonal): the Krylov product and the first Galerkin product use these,
-  // so level 0 needs no CSR values.
-  std::vector<std::array<double, 4>> fine_wd;
   Eigen::MatrixXd coarse_dense;  // the coarsest level, kept so that a re-solve allocates nothing
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
   std::vector<double> F, delta, rhs, diag_shift;
@@ -375,8 +381,7 @@ struct MultigridCache : SolverCache {
         if (mask.in_bounds(jx, jy) && index[jy * width + jx] >= 0) fine[k].nb[q] = index[jy * width + jx];
       }
     }
-    L.val.clear();  // level 0's values live in fine / fine_wd
-    fine_wd.assign(n, {0.0, 0.0, 0.0, 0.0});
+    L.val.clear();  // level 0's values live in fine
     active.assign(n, 1);
     const double tb = thread_cpu_ms();
     // Coarsen until a dense LU is cheap (every unknown is connected to the
@@ -495,7 +500,7 @@ struct MultigridCache : SolverCache {
   void evaluate_row(const std::vector<double>& u, int k) {
     log_den[k] = 0.0;
     if (!active[k]) {
-      for (int q = 0; q < 4; ++q) fine_wd[k][q] = 0.0, fine[k].w[q] = 0.0f;
+      for (int q = 0; q < 4; ++q) fine[k].w[q] = 0.0f;
       F[k] = 0;
       return;
     }
@@ -545,9 +550,7 @@ struct MultigridCache : SolverCache {
     }
     const double inv = 1.0 / s;
     for (int q = 0; q < 4; ++q) {
-      const double v = fine[k].nb[q] != k ? -e[q] * inv : 0.0;
-      fine_wd[k][q] = v;
-      fine[k].w[q] = float(v);
+      fine[k].w[q] = fine[k].nb[q] != k ? float(-e[q] * inv) : 0.0f;
     }
   }
 
@@ -572,7 +575,7 @@ struct MultigridCache : SolverCache {
           if (!active[i]) continue;  // identity rows would fake a sink on the coarse level
           const int* m = &f.cmap[5 * std::size_t(i)];  // the diagonal, then fine[i]'s four (see build)
           c.val[m[0]] += 1.0;
-          for (int q = 0; q < 4; ++q) c.val[m[1 + q]] += fine_wd[i][q];
+          for (int q = 0; q < 4; ++q) c.val[m[1 + q]] += double(fine[i].w[q]);
         }
       } else {
         const int nnz = f.ptr[f.n];  // rows are contiguous: one loop, no row boundaries
@@ -598,7 +601,7 @@ struct MultigridCache : SolverCache {
     if (levels.size() == 1) {  // a map of at most kCoarsest unknowns: level 0 itself, from its rows
       for (int i = 0; i < cl.n; ++i) {
         A(i, i) = 1.0;  // J's unit diagonal; an inactive row is an identity row (its weights are 0)
-        for (int q = 0; q < 4; ++q) A(i, fine[i].nb[q]) += fine_wd[i][q];
+        for (int q = 0; q < 4; ++q) A(i, fine[i].nb[q]) += double(fine[i].w[q]);
       }
     } else {
       for (int i = 0; i < cl.n; ++i)
@@ -711,8 +714,8 @@ struct MultigridCache : SolverCache {
     const int n = levels[0].n;
     for (int k = 0; k < n; ++k) {
       const int* nb = fine[k].nb;
-      const double* w = fine_wd[k].data();
-      y[k] = x[k] + (w[0] * x[nb[0]] + w[1] * x[nb[1]]) + (w[2] * x[nb[2]] + w[3] * x[nb[3]]);
+      const float* w = fine[k].w;
+      y[k] = x[k] + (double(w[0]) * x[nb[0]] + double(w[1]) * x[nb[1]]) + (double(w[2]) * x[nb[2]] + double(w[3]) * x[nb[3]]);
     }
     if (linear_mode)
       for (int k = 0; k < n; ++k) y[k] += diag_shift[k] * x[k];
