@@ -138,8 +138,11 @@ int find_root(std::vector<int>& parent, int i) {
 }
 
 // Integer work arrays of the set-up, kept with the cache (see MultigridCache).
+// Three arrays, each reused for successive jobs (fresh pages cost more than
+// the set-up's arithmetic): parent, then child; buf as id_of_root, then fill,
+// then pos (see coarsen).
 struct SetupScratch {
-  std::vector<int> parent, id_of_root, cptr, child, fill, buf;
+  std::vector<int> parent, cptr, buf;
 };
 
 // Level l >= 1's rows as coarsen() reads them: CSR.
@@ -173,7 +176,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   c.by.clear();
   c.col.clear();
   f.agg.assign(f.n, -1);
-  std::vector<int>& id_of_root = sc.id_of_root;
+  std::vector<int>& id_of_root = sc.buf;
   id_of_root.assign(f.n, -1);
   for (int i = 0; i < f.n; ++i) {
     const int r = find_root(parent, i);
@@ -188,7 +191,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   // coarse neighbours from its children's rows, in the order they are first
   // met (a marker per coarse node instead of sorting each row: linear in
   // nnz; the order is a function of the fine level's, so deterministic).
-  std::vector<int>&cptr = sc.cptr, &child = sc.child, &fill = sc.fill;
+  std::vector<int>&cptr = sc.cptr, &child = sc.parent, &fill = sc.buf;  // parent and id_of_root are dead
   cptr.assign(c.n + 1, 0);
   child.resize(f.n);
   for (int i = 0; i < f.n; ++i) ++cptr[f.agg[i] + 1];
@@ -319,11 +322,16 @@ struct MultigridCache : SolverCache {
   std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
   Eigen::MatrixXd coarse_dense;  // the coarsest level, kept so that a re-solve allocates nothing
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
-  std::vector<double> F, delta, rhs, diag_shift;
+  std::vector<double> F, delta;
+  // The right-hand side of the current linear solve lives in F's storage (F
+  // is dead from the moment the right-hand side is formed from it until the
+  // next evaluate), and the linear form's diagonal shift exp(-F) - 1 is -rhs,
+  // so neither needs a vector of its own (fresh pages, see below).
+  std::vector<double>& rhs = F;
   std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
   std::vector<int> expo;
   std::vector<double> log_den;  // per row, 0: F[k] is final, else F[k] = ln(F[k] / log_den[k]) is still to be taken (see evaluate)
-  bool linear_mode = false;  // apply_a adds diag_shift (the linear form) to J
+  bool linear_mode = false;  // apply_a adds the diagonal shift -rhs (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
   // BiCGStab's vectors, allocated once per map: fresh large allocations are
@@ -338,8 +346,7 @@ struct MultigridCache : SolverCache {
   // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
   SetupScratch setup;
   std::vector<int> order, bucket_head, bucket_next, bucket_item;
-  std::vector<double> tentative;
-  // resolve_multigrid's reachability search.
+  // resolve_multigrid's reachability search (reach is the guess's valued flags too).
   std::vector<std::uint8_t> reach;
   std::vector<int> stack;
 
@@ -435,10 +442,7 @@ struct MultigridCache : SolverCache {
     }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
-    rhs.assign(n, 0.0);
-    diag_shift.assign(n, 0.0);
     for (auto* v : {&r_, &p_, &v_, &ph_, &t_}) v->assign(n, 0.0);
-    reach.reserve(std::size_t(width) * height);  // untouched until a re-solve: no pages yet
     stack.reserve(std::size_t(n) + 1);
     if (trace_enabled()) {
       std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
@@ -705,10 +709,7 @@ struct MultigridCache : SolverCache {
   // guess is off (row sums exp(-F) - 1 of either sign), so it enters only the
   // outer Krylov product, as A = J + diag(exp(-F) - 1).
   void linearise() {
-    for (int k = 0; k < levels[0].n; ++k) {
-      diag_shift[k] = active[k] ? std::expm1(-F[k]) : 0.0;
-      rhs[k] = -diag_shift[k];
-    }
+    for (int k = 0; k < levels[0].n; ++k) rhs[k] = active[k] ? -std::expm1(-F[k]) : -0.0;  // in F's place
   }
   void apply_a(const std::vector<double>& x, std::vector<double>& y) const {
     const int n = levels[0].n;
@@ -718,7 +719,7 @@ struct MultigridCache : SolverCache {
       y[k] = x[k] + (double(w[0]) * x[nb[0]] + double(w[1]) * x[nb[1]]) + (double(w[2]) * x[nb[2]] + double(w[3]) * x[nb[3]]);
     }
     if (linear_mode)
-      for (int k = 0; k < n; ++k) y[k] += diag_shift[k] * x[k];
+      for (int k = 0; k < n; ++k) y[k] += -rhs[k] * x[k];  // the shift exp(-F) - 1
   }
 
   // BiCGStab, right preconditioned, for A delta = rhs from delta = 0, until
@@ -770,7 +771,7 @@ struct MultigridCache : SolverCache {
   // Newton's step J delta = -F to relative residual `rel` (2-norm).
   int newton_step(double rel, int max_it) {
     linear_mode = false;
-    for (int i = 0; i < levels[0].n; ++i) rhs[i] = -F[i];
+    for (int i = 0; i < levels[0].n; ++i) rhs[i] = -F[i];  // in place
     const double bnorm = std::sqrt(dot(rhs, rhs));
     return solve_step([&](const std::vector<double>& r, const std::vector<double>&) { return std::sqrt(dot(r, r)) <= rel * bnorm; },
                       max_it);
@@ -786,7 +787,7 @@ struct MultigridCache : SolverCache {
         [&](const std::vector<double>& r, const std::vector<double>& x) {
           for (int k = 0; k < L.n; ++k) {
             const double phi = 1.0 + x[k];
-            if (!(std::abs(r[k]) <= tol * (1.0 + diag_shift[k]) * phi)) return false;  // also phi <= 0, NaN
+            if (!(std::abs(r[k]) <= tol * (1.0 - rhs[k]) * phi)) return false;  // exp(-F) phi; also phi <= 0, NaN
           }
           return true;
         },
@@ -978,6 +979,11 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
   for (int m = 0; m <= 4; ++m)
     for (int k = 1; k + m <= 4; ++k)
       log_ratio[m][k] = std::log(m == 0 ? k / 4.0 : (2.0 - std::sqrt(std::max(0.0, 4.0 - double(m * k)))) / m);
+  // A cell's tentative value is kept in pot.u until it is valued (a flag per
+  // cell in the re-solve's reach array, unused here: 1 byte a cell instead of
+  // an 8-byte array of fresh pages).
+  std::vector<std::uint8_t>& valued = mg->reach;
+  valued.assign(pot.u.size(), 0);
   auto guess = [&](int c) {
     const int ix = c % w, iy = c / w;
     double mu = kInf, un[4];
@@ -986,8 +992,8 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
       const int jx = ix + d[q][0], jy = iy + d[q][1];
       un[q] = kInf;
       if (!mask.is_free(jx, jy)) continue;
-      un[q] = pot.u[jy * w + jx];
-      if (un[q] < kInf) mu = std::min(mu, un[q]), ++k;
+      const int j = jy * w + jx;
+      if (valued[j]) un[q] = pot.u[j], mu = std::min(mu, un[q]), ++k;
       else ++m;
     }
     if (k == 1) return mu - log_ratio[m][k];  // most cells: one valued neighbour, no exp or log
@@ -999,8 +1005,6 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
   };
   std::vector<int>& order = mg->order;
   order.clear();
-  std::vector<double>& tentative = mg->tentative;
-  tentative.assign(pot.u.size(), kInf);
   // A bucket queue (Dial's algorithm) instead of a binary heap: the order
   // only has to be increasing to within a bucket width for the guess to be
   // consistent, and it is several times cheaper. Keys below the current
@@ -1020,24 +1024,23 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
     head[b] = int(item.size()) - 1;
   };
   push(0.0, int(gi), 0);
-  tentative[gi] = 0;
-  pot.u[gi] = kInf;
+  pot.u[gi] = 0;
   for (std::size_t cur = 0; cur < head.size(); ++cur) {
     while (head[cur] >= 0) {
       const int e = head[cur];
       head[cur] = next[e];
       const int c = item[e];
-      if (pot.u[c] < kInf) continue;  // valued already (an older entry)
-      pot.u[c] = tentative[c];
+      if (valued[c]) continue;  // valued already (an older entry)
+      valued[c] = 1;  // at its tentative value, in pot.u
       order.push_back(c);
       const int ix = c % w, iy = c / w;
       for (auto& q : d) {
         const int jx = ix + q[0], jy = iy + q[1];
         if (!mask.is_free(jx, jy)) continue;
         const int j = jy * w + jx;
-        if (pot.u[j] < kInf) continue;
-        tentative[j] = guess(j);
-        push(tentative[j], j, cur);
+        if (valued[j]) continue;
+        pot.u[j] = guess(j);
+        push(pot.u[j], j, cur);
       }
     }
   }
