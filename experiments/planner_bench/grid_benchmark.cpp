@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -55,6 +56,8 @@ const std::vector<std::string>& bench_planner_names() {
 
 namespace {
 
+bool g_ompl_seeded = false;
+
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -88,6 +91,15 @@ void judge(PlannerRun& r, const BenchProblem& p, const planning::ClearanceField&
 
 }  // namespace
 
+bool seed_ompl(std::uint64_t seed) {
+  if (g_ompl_seeded) return false;
+  g_ompl_seeded = true;
+  // OMPL's seed is 32 bits and must not be 0.
+  const std::uint_fast32_t s32 = std::uint_fast32_t((seed ^ (seed >> 32)) & 0xffffffffULL);
+  ompl::RNG::setSeed(s32 ? s32 : 1);
+  return true;
+}
+
 std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& s, const std::string& log_path,
                                     nlohmann::json* settings) {
   const OccupancyGrid& g = *p.grid;
@@ -115,13 +127,9 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
   }
 
   ompl::msg::setLogLevel(std::getenv("TAGALONG_OMPL_LOG") ? ompl::msg::LOG_INFO : ompl::msg::LOG_ERROR);
-  // OMPL takes one seed per process, before its first random number; later
-  // problems continue the stream (so a whole run is reproducible).
-  static const bool seeded = [&] {
-    ompl::RNG::setSeed(s.seed);
-    return true;
-  }();
-  (void)seeded;
+  // Later problems of a process continue its stream (so a whole run is
+  // reproducible); bench-planners gives each map a process of its own.
+  seed_ompl(s.seed);
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, g.origin_m.x());
@@ -165,9 +173,15 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
       {"InformedRRTstar", "informed_rrtstar"}, {"PRMstar", "prmstar"}, {"BITstar", "bitstar"},
       {"kBITstar", "bitstar"}};  // BIT* renames itself kBITstar when k-nearest (its default)
 
+  auto selected = [&](const std::string& name) {
+    return s.planners.empty() || std::find(s.planners.begin(), s.planners.end(), name) != s.planners.end();
+  };
+  std::vector<ob::PlannerPtr> sampling;
+  for (const ob::PlannerPtr& pl : std::vector<ob::PlannerPtr>{rrt, rrtc, rrts, irrts, prms, bits})
+    if (selected(ompl_name.at(pl->getName()))) sampling.push_back(pl);
   ot::Benchmark bench(ss, p.set + "/" + p.map_name);
-  bench.addPlanner(make_ompl_laplace_planner(si, g, s.laplace));
-  for (const ob::PlannerPtr& pl : std::vector<ob::PlannerPtr>{rrt, rrtc, rrts, irrts, prms, bits}) bench.addPlanner(pl);
+  if (selected("laplace")) bench.addPlanner(make_ompl_laplace_planner(si, g, s.laplace));
+  for (const ob::PlannerPtr& pl : sampling) bench.addPlanner(pl);
   if (settings) {
     nlohmann::json js;
     js["range_m"] = range_m;
@@ -176,7 +190,8 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
     js["time_limit_s"] = s.time_limit_s;
     js["objective"] = "path length";
     js["simplification"] = "OMPL's PathSimplifier::simplify on the sampling planners' paths, bounded by time_limit_s";
-    for (const ob::PlannerPtr& pl : std::vector<ob::PlannerPtr>{rrt, rrtc, rrts, irrts, prms, bits}) {
+    js["planners"] = nlohmann::json::object();
+    for (const ob::PlannerPtr& pl : sampling) {
       std::map<std::string, std::string> params;
       pl->params().getParams(params);
       js["planners"][ompl_name.at(pl->getName())] = params;
@@ -237,11 +252,14 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
   });
   // simplify = false: see the post-run event, which simplifies with a bound.
   ot::Benchmark::Request req(s.time_limit_s, 4096.0, 1, 0.05, false, false, false);
-  bench.benchmark(req);
-  bench.saveResultsToFile(log_path.c_str());
+  if (selected("laplace") || !sampling.empty()) {
+    bench.benchmark(req);
+    bench.saveResultsToFile(log_path.c_str());
+  }
 
   std::vector<PlannerRun> out;
   for (const auto& name : bench_planner_names()) {
+    if (!selected(name)) continue;
     auto it = runs.find(name);
     if (it != runs.end()) out.push_back(it->second);
     else {

@@ -40,12 +40,21 @@ struct BenchSettings {
   double motion_step_cells = 0.25;
   std::uint64_t seed = 1;
   planning::PlanningOptions laplace;
+  // The planners to run and report (bench_planner_names(); empty = all). A*
+  // runs in any case: it gives the optimum every length is divided by.
+  std::vector<std::string> planners;
 };
 
 // The planner names in report order.
 const std::vector<std::string>& bench_planner_names();
 
-// Runs all planners once on `p`; writes OMPL's benchmark log to `log_path`
+// Seeds OMPL's random streams for this process. OMPL takes one seed per
+// process, before its first random number: later calls (and calls after OMPL
+// drew a number) change nothing and return false. run_problem seeds with its
+// own settings' seed when nothing did before.
+bool seed_ompl(std::uint64_t seed);
+
+// Runs the selected planners once on `p`; writes OMPL's benchmark log to `log_path`
 // (Planner Arena reads it) and the OMPL planners' settings into `settings`.
 std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& s, const std::string& log_path,
                                     nlohmann::json* settings);

@@ -1,9 +1,9 @@
 #include "experiments/report/report_writer.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace fs = std::filesystem;
@@ -54,14 +54,7 @@ std::string write_report(const std::string& out_dir, const std::string& markdown
       if (ec) throw RuntimeError("cannot copy " + im.source_path + " to " + out_dir + ": " + ec.message());
     }
   const fs::path path = fs::path(out_dir) / "report.md";
-  const fs::path tmp = fs::path(out_dir) / "report.md.tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << markdown;
-    if (!f) throw RuntimeError("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) throw RuntimeError("cannot rename " + tmp.string() + ": " + ec.message());
+  write_file_atomically(path.string(), markdown);
   return path.string();
 }
 

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/rng.hpp"
@@ -25,11 +26,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double get(const json& j, const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; }
 
@@ -43,15 +39,6 @@ std::vector<std::string> list_logs(const std::string& dir) {
   return out;
 }
 
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << text;
-    if (!f) throw RuntimeError("cannot write " + tmp);
-  }
-  fs::rename(tmp, path);
-}
 
 // The tracker options of one (log, subset) pair: one random stream per pair,
 // whatever the thread count, keyed by the log's and the subset's names, so a
@@ -62,7 +49,7 @@ track::RunOptions pair_options(const Options& o, const track::RunOptions& base, 
   opt.tracker.cues = o.subsets[subset_index];
   opt.match_radius_m = o.match_radius_m;
   opt.swap_min_frames = o.swap_min_frames;
-  opt.tracker.seed = derive_seed(o.seed, fnv1a(log_file), fnv1a(opt.tracker.cues.name()));
+  opt.tracker.seed = derive_seed(o.seed, name_key(log_file), name_key(opt.tracker.cues.name()));
   return opt;
 }
 
@@ -199,7 +186,7 @@ BatchStats run_batch(const Options& o) {
     for (std::size_t i = 0; i < item.subsets.size(); ++i) {
       const json& r = results[i];
       try {
-        write_atomically(result_path(o.out_dir, logs[item.log], o.subsets[item.subsets[i]]), r.dump(1) + "\n");
+        write_file_atomically(result_path(o.out_dir, logs[item.log], o.subsets[item.subsets[i]]), r.dump(1) + "\n");
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mu);
         std::cerr << "ablate: " << e.what() << "\n";
@@ -341,10 +328,10 @@ json merge(const Options& o, std::string* markdown) {
     for (const auto& e : errors) md << "- " << e << "\n";
   }
   fs::create_directories(o.out_dir);
-  write_atomically((fs::path(o.out_dir) / "ablation.csv").string(), csv.str());
-  write_atomically((fs::path(o.out_dir) / "by_family.csv").string(), fam.str());
-  write_atomically((fs::path(o.out_dir) / "ablation.md").string(), md.str());
-  write_atomically((fs::path(o.out_dir) / "ablation.json").string(), out.dump(2) + "\n");
+  write_file_atomically((fs::path(o.out_dir) / "ablation.csv").string(), csv.str());
+  write_file_atomically((fs::path(o.out_dir) / "by_family.csv").string(), fam.str());
+  write_file_atomically((fs::path(o.out_dir) / "ablation.md").string(), md.str());
+  write_file_atomically((fs::path(o.out_dir) / "ablation.json").string(), out.dump(2) + "\n");
   if (markdown) *markdown = md.str();
   return out;
 }

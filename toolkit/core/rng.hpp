@@ -4,6 +4,7 @@
 // do not depend on the thread count.
 #include <cstdint>
 #include <random>
+#include <string>
 
 namespace tagalong {
 
@@ -19,6 +20,14 @@ inline std::uint64_t mix_seed(std::uint64_t x) {
 // A seed for item `a` (and sub-item `b`) of a run seeded with `base`.
 inline std::uint64_t derive_seed(std::uint64_t base, std::uint64_t a, std::uint64_t b = 0) {
   return mix_seed(mix_seed(mix_seed(base) ^ a) ^ (b * 0xd1342543de82ef95ULL));
+}
+
+// A stable 64-bit key for a name (FNV-1a), for derive_seed: std::hash's
+// values may change between library versions, and a result's seed must not.
+inline std::uint64_t name_key(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  return h;
 }
 
 }  // namespace tagalong
