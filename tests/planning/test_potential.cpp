@@ -9,6 +9,7 @@
 #include "planning/gradient_path.hpp"
 #include "planning/log_potential.hpp"
 #include "planning/plain_potential.hpp"
+#include "planning/populated_buffer.hpp"
 
 using namespace tagalong;
 using namespace tagalong::planning;
@@ -26,6 +27,10 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+namespace {
+// Heap allocations plus the solver's mmap'd work arrays (populated_buffer.hpp).
+long allocations() { return g_allocations.load() + tagalong::planning::populated_allocations(); }
+}  // namespace
 
 namespace {
 FreeMask all_free(int w, int h) {
@@ -418,14 +423,14 @@ TEST_CASE("multigrid: a planner's later solves reuse its buffers, and a re-solve
   const FreeMask m = random_walls(90, 70, 0.25, 11, goal);
   const PlanningOptions o;
   LogPotential pot;
-  const long before_first = g_allocations.load();
+  const long before_first = allocations();
   solve_multigrid_into(m, goal, o, pot);  // the first solve allocates its buffers...
-  CHECK(g_allocations.load() > before_first);  // ...which the counter sees (the test can fail)
+  CHECK(allocations() > before_first);  // ...which the counter sees (the test can fail)
   const std::vector<double> u_first = pot.u;
   const double* storage = pot.u.data();
-  const long before_second = g_allocations.load();
+  const long before_second = allocations();
   solve_multigrid_into(m, goal, o, pot);  // same map size: its own buffers again
-  CHECK(g_allocations.load() == before_second);
+  CHECK(allocations() == before_second);
   CHECK(pot.u.data() == storage);
   CHECK(pot.u == u_first);  // bit for bit: nothing of the first solve leaks in
   // A copy shares the hierarchy: solving into the copy must leave the original's alone.
@@ -439,9 +444,9 @@ TEST_CASE("multigrid: a planner's later solves reuse its buffers, and a re-solve
     for (int x = 30; x < 33; ++x)
       if (m2.is_free(x, y)) block(m2, x, y), added.emplace_back(x, y);
   REQUIRE_FALSE(added.empty());
-  const long before_resolve = g_allocations.load();
+  const long before_resolve = allocations();
   const SolveStats st = resolve_multigrid(m2, added, o, pot);
-  CHECK(g_allocations.load() == before_resolve);
+  CHECK(allocations() == before_resolve);
   CHECK(st.solver == "multigrid_warm");
   CHECK(st.residual <= o.residual_tol);
   bool same = false;

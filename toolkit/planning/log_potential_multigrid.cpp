@@ -76,6 +76,7 @@
 
 #include "core/error.hpp"
 #include "planning/log_potential.hpp"
+#include "planning/populated_buffer.hpp"
 #include "planning/simd_exp_log.hpp"
 
 namespace tagalong::planning {
@@ -84,10 +85,15 @@ namespace {
 
 constexpr double kLn4 = 1.3862943611198906;
 
+// The solver's work arrays: pages present from the start (see populated_buffer.hpp).
+template <class T>
+using Buf = PopulatedVector<T>;
+
 struct Level {
   int n = 0;
-  std::vector<int> ptr, col, diag;  // CSR; diag[i] = position of (i, i)
-  std::vector<double> val, inv_diag;
+  Buf<int> ptr, diag;  // CSR; diag[i] = position of (i, i)
+  std::vector<int> col;  // grown by push_back (see populated_buffer.hpp)
+  Buf<double> val, inv_diag;
   // Coarse levels as the cycle sees them: the off-diagonal entries in float
   // and the diagonal in double. A row's first kHead off-diagonal entries are
   // in a fixed-width block (ecol/evals; the row itself with weight 0 where it
@@ -100,15 +106,16 @@ struct Level {
   // The entries keep their CSR order, so the sums are the same bits as the
   // CSR loop's. Level 0 uses MultigridCache::fine instead.
   static constexpr int kHead = 4;
-  std::vector<int> ecol;
-  std::vector<float> evals;
-  std::vector<int> optr, ocol;
-  std::vector<float> oval;
-  std::vector<double> dval;
-  std::vector<int> agg;             // node -> node of the next level
-  std::vector<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
-  std::vector<int> bx, by;          // block coordinates at this level
-  std::vector<double> x, b, y, w1, v2, w2, b0;   // scratch
+  Buf<int> ecol;
+  Buf<float> evals;
+  Buf<int> optr;
+  std::vector<int> ocol;  // grown by push_back
+  Buf<float> oval;
+  Buf<double> dval;
+  Buf<int> agg;             // node -> node of the next level
+  Buf<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
+  Buf<int> bx, by;          // block coordinates at this level
+  Buf<double> x, b, y, w1, v2, w2, b0;   // scratch
 };
 
 // TAGALONG_MG_TRACE=1 in the environment prints each Newton step to stderr.
@@ -126,13 +133,13 @@ double thread_cpu_ms() {
 // Parallel loops only pay on the finer levels.
 constexpr int kParallelRows = 16384;
 
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
+double dot(const Buf<double>& a, const Buf<double>& b) {
   double s = 0;
   for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
   return s;
 }
 
-int find_root(std::vector<int>& parent, int i) {
+int find_root(Buf<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
 }
@@ -142,7 +149,7 @@ int find_root(std::vector<int>& parent, int i) {
 // the set-up's arithmetic): parent, then child; buf as id_of_root, then fill,
 // then pos (see coarsen).
 struct SetupScratch {
-  std::vector<int> parent, cptr, buf;
+  Buf<int> parent, cptr, buf;
 };
 
 // Level l >= 1's rows as coarsen() reads them: CSR.
@@ -162,7 +169,7 @@ struct CsrRows {
 // value array, contiguous from 0 to nnz()) of row i, j their columns.
 template <class Rows>
 void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) {
-  std::vector<int>& parent = sc.parent;
+  Buf<int>& parent = sc.parent;
   parent.resize(f.n);
   std::iota(parent.begin(), parent.end(), 0);
   for (int i = 0; i < f.n; ++i)
@@ -176,7 +183,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   c.by.clear();
   c.col.clear();
   f.agg.assign(f.n, -1);
-  std::vector<int>& id_of_root = sc.buf;
+  Buf<int>& id_of_root = sc.buf;
   id_of_root.assign(f.n, -1);
   for (int i = 0; i < f.n; ++i) {
     const int r = find_root(parent, i);
@@ -191,7 +198,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   // coarse neighbours from its children's rows, in the order they are first
   // met (a marker per coarse node instead of sorting each row: linear in
   // nnz; the order is a function of the fine level's, so deterministic).
-  std::vector<int>&cptr = sc.cptr, &child = sc.parent, &fill = sc.buf;  // parent and id_of_root are dead
+  Buf<int>&cptr = sc.cptr, &child = sc.parent, &fill = sc.buf;  // parent and id_of_root are dead
   cptr.assign(c.n + 1, 0);
   child.resize(f.n);
   for (int i = 0; i < f.n; ++i) ++cptr[f.agg[i] + 1];
@@ -202,7 +209,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   c.diag.assign(c.n, -1);
   c.col.reserve(rows.nnz() / 2);
   f.cmap.resize(rows.nnz());
-  std::vector<int>& pos = sc.buf;  // coarse node -> its position in the current row, or < the row's start
+  Buf<int>& pos = sc.buf;  // coarse node -> its position in the current row, or < the row's start
   pos.assign(c.n, -1);
   for (int I = 0; I < c.n; ++I) {
     const int base = int(c.col.size());
@@ -256,7 +263,7 @@ inline double row_product(const Level& L, const double* x, int i) {
   return s;
 }
 
-void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
+void spmv(const Level& L, const Buf<double>& x, Buf<double>& y) {
   for (int i = 0; i < L.n; ++i) y[i] = row_product(L, x.data(), i);
 }
 
@@ -290,7 +297,7 @@ struct FineRow {
 // because a CSR copy of `fine`'s columns was 4.7 MB of fresh pages a
 // 512x512 map.
 struct FineRows {
-  const std::vector<FineRow>& fine;
+  const Buf<FineRow>& fine;
   int nnz() const { return 5 * int(fine.size()); }
   template <class Fn>
   void row(int k, Fn fn) const {
@@ -299,7 +306,7 @@ struct FineRows {
   }
 };
 
-void gauss_seidel_fine(const std::vector<FineRow>& A, const std::vector<double>& b, std::vector<double>& x, bool forward) {
+void gauss_seidel_fine(const Buf<FineRow>& A, const Buf<double>& b, Buf<double>& x, bool forward) {
   const int n = int(A.size());
   for (int k = 0; k < n; ++k) {
     const int i = forward ? k : n - 1 - k;
@@ -315,22 +322,22 @@ void gauss_seidel_fine(const std::vector<FineRow>& A, const std::vector<double>&
 struct MultigridCache : SolverCache {
   int width = 0, height = 0;
   std::size_t goal = 0;
-  std::vector<int> cell_of;       // unknown -> cell
-  std::vector<int> index;         // cell -> unknown or -1
-  std::vector<std::uint8_t> active;         // unknown still free and connected
+  Buf<int> cell_of;       // unknown -> cell
+  Buf<int> index;         // cell -> unknown or -1
+  Buf<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
-  std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
+  Buf<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
   Eigen::MatrixXd coarse_dense;  // the coarsest level, kept so that a re-solve allocates nothing
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
-  std::vector<double> F, delta;
+  Buf<double> F, delta;
   // The right-hand side of the current linear solve lives in F's storage (F
   // is dead from the moment the right-hand side is formed from it until the
   // next evaluate), and the linear form's diagonal shift exp(-F) - 1 is -rhs,
   // so neither needs a vector of its own (fresh pages, see below).
-  std::vector<double>& rhs = F;
-  std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
-  std::vector<int> expo;
-  std::vector<double> log_den;  // per row, 0: F[k] is final, else F[k] = ln(F[k] / log_den[k]) is still to be taken (see evaluate)
+  Buf<double>& rhs = F;
+  Buf<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
+  Buf<int> expo;
+  Buf<double> log_den;  // per row, 0: F[k] is final, else F[k] = ln(F[k] / log_den[k]) is still to be taken (see evaluate)
   bool linear_mode = false;  // apply_a adds the diagonal shift -rhs (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
@@ -342,15 +349,16 @@ struct MultigridCache : SolverCache {
   // s = r - alpha v is formed in r's storage (r is dead until r = s - omega t), level
   // 0's x and b are the caller's vectors swapped in (precondition), and
   // Newton's undo copy lives in v_ (dead between two linear solves).
-  std::vector<double> r_, p_, v_, ph_, t_;
+  Buf<double> r_, p_, v_, ph_, t_;
   // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
   SetupScratch setup;
-  std::vector<int> order, bucket_head, bucket_next, bucket_item;
+  Buf<int> order;
+  std::vector<int> bucket_head, bucket_next, bucket_item;  // grown, or reserved generously (see solve_multigrid_into)
   // resolve_multigrid's reachability search (reach is the guess's valued flags too).
-  std::vector<std::uint8_t> reach;
+  Buf<std::uint8_t> reach;
   std::vector<int> stack;
 
-  void build(const FreeMask& mask, std::size_t goal_cell, const std::vector<int>& order) {
+  void build(const FreeMask& mask, std::size_t goal_cell, const Buf<int>& order) {
     const double ta = thread_cpu_ms();
     width = mask.width;
     height = mask.height;
@@ -685,7 +693,7 @@ struct MultigridCache : SolverCache {
 
   // out = M^-1 in. The vectors are swapped in and out of level 0, not copied
   // (vcycle(0) reads b without writing it and overwrites all of x).
-  void precondition(std::vector<double>& in, std::vector<double>& out) {
+  void precondition(Buf<double>& in, Buf<double>& out) {
     std::swap(levels[0].b, in);
     std::swap(levels[0].x, out);
     vcycle(0);
@@ -711,7 +719,7 @@ struct MultigridCache : SolverCache {
   void linearise() {
     for (int k = 0; k < levels[0].n; ++k) rhs[k] = active[k] ? -std::expm1(-F[k]) : -0.0;  // in F's place
   }
-  void apply_a(const std::vector<double>& x, std::vector<double>& y) const {
+  void apply_a(const Buf<double>& x, Buf<double>& y) const {
     const int n = levels[0].n;
     for (int k = 0; k < n; ++k) {
       const int* nb = fine[k].nb;
@@ -729,7 +737,7 @@ struct MultigridCache : SolverCache {
     const int n = levels[0].n;
     // s = r - alpha v overwrites r (r is not read again before r = s - omega t).
     auto &r = r_, &p = p_, &v = v_, &ph = ph_, &s = r_, &sh = ph_, &t = t_;
-    const std::vector<double>& rhat = rhs;
+    const Buf<double>& rhat = rhs;
     for (int i = 0; i < n; ++i) r[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
     converged = true;
     if (done(r, delta)) return 0;
@@ -773,7 +781,7 @@ struct MultigridCache : SolverCache {
     linear_mode = false;
     for (int i = 0; i < levels[0].n; ++i) rhs[i] = -F[i];  // in place
     const double bnorm = std::sqrt(dot(rhs, rhs));
-    return solve_step([&](const std::vector<double>& r, const std::vector<double>&) { return std::sqrt(dot(r, r)) <= rel * bnorm; },
+    return solve_step([&](const Buf<double>& r, const Buf<double>&) { return std::sqrt(dot(r, r)) <= rel * bnorm; },
                       max_it);
   }
 
@@ -784,7 +792,7 @@ struct MultigridCache : SolverCache {
     const Level& L = levels[0];
     linear_mode = true;
     return solve_step(
-        [&](const std::vector<double>& r, const std::vector<double>& x) {
+        [&](const Buf<double>& r, const Buf<double>& x) {
           for (int k = 0; k < L.n; ++k) {
             const double phi = 1.0 + x[k];
             if (!(std::abs(r[k]) <= tol * (1.0 - rhs[k]) * phi)) return false;  // exp(-F) phi; also phi <= 0, NaN
@@ -835,7 +843,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
   long linear = 0;
   int steps = 0;
   double res = mg.evaluate(pot.u);
-  std::vector<double>& saved = mg.v_;  // dead between two linear solves
+  Buf<double>& saved = mg.v_;  // dead between two linear solves
   bool accurate = false;  // after a rejected step: solve the next one to the full linear tolerance
   while (res > opts.residual_tol) {
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
@@ -889,7 +897,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
 // opts.linear_max_iterations, so that the caller can fall back to Newton.
 bool linear_rounds(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st, double& res) {
   constexpr int kMaxRounds = 3;  // one does it on every map measured; more means U0 was not good enough
-  std::vector<double>& saved = mg.v_;  // dead between two linear solves
+  Buf<double>& saved = mg.v_;  // dead between two linear solves
   int rounds = 0;
   while (res > opts.residual_tol) {
     if (rounds >= kMaxRounds || !std::isfinite(res)) return false;
@@ -982,7 +990,7 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
   // A cell's tentative value is kept in pot.u until it is valued (a flag per
   // cell in the re-solve's reach array, unused here: 1 byte a cell instead of
   // an 8-byte array of fresh pages).
-  std::vector<std::uint8_t>& valued = mg->reach;
+  Buf<std::uint8_t>& valued = mg->reach;
   valued.assign(pot.u.size(), 0);
   auto guess = [&](int c) {
     const int ix = c % w, iy = c / w;
@@ -1003,7 +1011,7 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
     const double ubar = mu - std::log(s / k);  // log-mean-exp of the valued neighbours
     return ubar - log_ratio[m][k];
   };
-  std::vector<int>& order = mg->order;
+  Buf<int>& order = mg->order;
   order.clear();
   // A bucket queue (Dial's algorithm) instead of a binary heap: the order
   // only has to be increasing to within a bucket width for the guess to be
@@ -1079,7 +1087,7 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
     if (mask.in_bounds(c.x(), c.y())) pot.u[std::size_t(c.y()) * w + c.x()] = kInf;
   // Reachability changes only if the new cells cut the map; a breadth-first
   // search over the still-active unknowns finds the cut-off ones.
-  std::vector<std::uint8_t>& reach = mg->reach;
+  Buf<std::uint8_t>& reach = mg->reach;
   std::vector<int>& stack = mg->stack;
   reach.assign(pot.u.size(), 0);
   stack.assign(1, int(gi));
