@@ -76,6 +76,7 @@
 
 #include "core/error.hpp"
 #include "planning/log_potential.hpp"
+#include "planning/populated_buffer.hpp"
 #include "planning/simd_exp_log.hpp"
 
 namespace tagalong::planning {
@@ -84,10 +85,15 @@ namespace {
 
 constexpr double kLn4 = 1.3862943611198906;
 
+// The solver's work arrays: pages present from the start (see populated_buffer.hpp).
+template <class T>
+using Buf = PopulatedVector<T>;
+
 struct Level {
   int n = 0;
-  std::vector<int> ptr, col, diag;  // CSR; diag[i] = position of (i, i)
-  std::vector<double> val, inv_diag;
+  Buf<int> ptr, diag;  // CSR; diag[i] = position of (i, i)
+  std::vector<int> col;  // grown by push_back (see populated_buffer.hpp)
+  Buf<double> val, inv_diag;
   // Coarse levels as the cycle sees them: the off-diagonal entries in float
   // and the diagonal in double. A row's first kHead off-diagonal entries are
   // in a fixed-width block (ecol/evals; the row itself with weight 0 where it
@@ -100,15 +106,16 @@ struct Level {
   // The entries keep their CSR order, so the sums are the same bits as the
   // CSR loop's. Level 0 uses MultigridCache::fine instead.
   static constexpr int kHead = 4;
-  std::vector<int> ecol;
-  std::vector<float> evals;
-  std::vector<int> optr, ocol;
-  std::vector<float> oval;
-  std::vector<double> dval;
-  std::vector<int> agg;             // node -> node of the next level
-  std::vector<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
-  std::vector<int> bx, by;          // block coordinates at this level
-  std::vector<double> x, b, y, w1, v2, w2, b0;   // scratch
+  Buf<int> ecol;
+  Buf<float> evals;
+  Buf<int> optr;
+  std::vector<int> ocol;  // grown by push_back
+  Buf<float> oval;
+  Buf<double> dval;
+  Buf<int> agg;             // node -> node of the next level
+  Buf<int> cmap;            // nnz -> nnz of the next level (Galerkin scatter)
+  Buf<int> bx, by;          // block coordinates at this level
+  Buf<double> x, b, y, w1, v2, w2, b0;   // scratch
 };
 
 // TAGALONG_MG_TRACE=1 in the environment prints each Newton step to stderr.
@@ -126,20 +133,23 @@ double thread_cpu_ms() {
 // Parallel loops only pay on the finer levels.
 constexpr int kParallelRows = 16384;
 
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
+double dot(const Buf<double>& a, const Buf<double>& b) {
   double s = 0;
   for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
   return s;
 }
 
-int find_root(std::vector<int>& parent, int i) {
+int find_root(Buf<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
 }
 
 // Integer work arrays of the set-up, kept with the cache (see MultigridCache).
+// Three arrays, each reused for successive jobs (fresh pages cost more than
+// the set-up's arithmetic): parent, then child; buf as id_of_root, then fill,
+// then pos (see coarsen).
 struct SetupScratch {
-  std::vector<int> parent, id_of_root, cptr, child, fill, buf;
+  Buf<int> parent, cptr, buf;
 };
 
 // Level l >= 1's rows as coarsen() reads them: CSR.
@@ -159,7 +169,7 @@ struct CsrRows {
 // value array, contiguous from 0 to nnz()) of row i, j their columns.
 template <class Rows>
 void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) {
-  std::vector<int>& parent = sc.parent;
+  Buf<int>& parent = sc.parent;
   parent.resize(f.n);
   std::iota(parent.begin(), parent.end(), 0);
   for (int i = 0; i < f.n; ++i)
@@ -173,7 +183,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   c.by.clear();
   c.col.clear();
   f.agg.assign(f.n, -1);
-  std::vector<int>& id_of_root = sc.id_of_root;
+  Buf<int>& id_of_root = sc.buf;
   id_of_root.assign(f.n, -1);
   for (int i = 0; i < f.n; ++i) {
     const int r = find_root(parent, i);
@@ -188,7 +198,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   // coarse neighbours from its children's rows, in the order they are first
   // met (a marker per coarse node instead of sorting each row: linear in
   // nnz; the order is a function of the fine level's, so deterministic).
-  std::vector<int>&cptr = sc.cptr, &child = sc.child, &fill = sc.fill;
+  Buf<int>&cptr = sc.cptr, &child = sc.parent, &fill = sc.buf;  // parent and id_of_root are dead
   cptr.assign(c.n + 1, 0);
   child.resize(f.n);
   for (int i = 0; i < f.n; ++i) ++cptr[f.agg[i] + 1];
@@ -199,7 +209,7 @@ void coarsen(Level& f, Level& c, SetupScratch& sc, int shift, const Rows& rows) 
   c.diag.assign(c.n, -1);
   c.col.reserve(rows.nnz() / 2);
   f.cmap.resize(rows.nnz());
-  std::vector<int>& pos = sc.buf;  // coarse node -> its position in the current row, or < the row's start
+  Buf<int>& pos = sc.buf;  // coarse node -> its position in the current row, or < the row's start
   pos.assign(c.n, -1);
   for (int I = 0; I < c.n; ++I) {
     const int base = int(c.col.size());
@@ -253,7 +263,7 @@ inline double row_product(const Level& L, const double* x, int i) {
   return s;
 }
 
-void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
+void spmv(const Level& L, const Buf<double>& x, Buf<double>& y) {
   for (int i = 0; i < L.n; ++i) y[i] = row_product(L, x.data(), i);
 }
 
@@ -261,8 +271,18 @@ void spmv(const Level& L, const std::vector<double>& x, std::vector<double>& y) 
 // diagonal and at most four off-diagonal entries a row, so a row is its four
 // neighbour unknowns (the row itself, with weight 0, where there is none) and
 // the entries in float. Why not the CSR level: half the bytes a row and no
-// indirection, on the level that is half of every cycle's work; float is
-// enough for a preconditioner (the Krylov product stays in double).
+// indirection, on the level that is half of every cycle's work. The Krylov
+// product (apply_a) uses the same float weights in double arithmetic: the
+// operator it solves with is J rounded to float (relative 6e-8 per entry),
+// which moves a linear round's solution by a log-space residual of ~6e-8
+// times |phi - 1| (itself ~ the switch residual 1e-2), far below the 1e-6
+// that the exact evaluate() then checks; Newton's steps only need a good
+// direction. Why not a double copy: 6.3 MB of fresh pages on a 512x512 map
+// and 32 B more written a row by every evaluate (measured, --threads 1,
+// alternated: cold solve 420/422/437 -> 401/396/420 ms CPU on rooms/8room_000,
+// 448/453/435 -> 423/419/422 on random512-10-0; maze512-1-0 7 -> 8 BiCGStab its,
+// CPU the same; the largest relative difference to the direct solve the same
+// to three digits on the five default maps, e.g. 2.795e-9 -> 2.794e-9 on rooms).
 struct FineRow {
   int nb[4];
   float w[4];
@@ -277,7 +297,7 @@ struct FineRow {
 // because a CSR copy of `fine`'s columns was 4.7 MB of fresh pages a
 // 512x512 map.
 struct FineRows {
-  const std::vector<FineRow>& fine;
+  const Buf<FineRow>& fine;
   int nnz() const { return 5 * int(fine.size()); }
   template <class Fn>
   void row(int k, Fn fn) const {
@@ -286,7 +306,7 @@ struct FineRows {
   }
 };
 
-void gauss_seidel_fine(const std::vector<FineRow>& A, const std::vector<double>& b, std::vector<double>& x, bool forward) {
+void gauss_seidel_fine(const Buf<FineRow>& A, const Buf<double>& b, Buf<double>& x, bool forward) {
   const int n = int(A.size());
   for (int k = 0; k < n; ++k) {
     const int i = forward ? k : n - 1 - k;
@@ -302,22 +322,23 @@ void gauss_seidel_fine(const std::vector<FineRow>& A, const std::vector<double>&
 struct MultigridCache : SolverCache {
   int width = 0, height = 0;
   std::size_t goal = 0;
-  std::vector<int> cell_of;       // unknown -> cell
-  std::vector<int> index;         // cell -> unknown or -1
-  std::vector<std::uint8_t> active;         // unknown still free and connected
+  Buf<int> cell_of;       // unknown -> cell
+  Buf<int> index;         // cell -> unknown or -1
+  Buf<std::uint8_t> active;         // unknown still free and connected
   std::vector<Level> levels;
-  std::vector<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
-  // Level 0's off-diagonal entries in double (same neighbours as `fine`, unit
-  // diagonal): the Krylov product and the first Galerkin product use these,
-  // so level 0 needs no CSR values.
-  std::vector<std::array<double, 4>> fine_wd;
+  Buf<FineRow> fine;  // level 0 for the cycle (see FineRow), written by evaluate
   Eigen::MatrixXd coarse_dense;  // the coarsest level, kept so that a re-solve allocates nothing
   Eigen::PartialPivLU<Eigen::MatrixXd> coarse_lu;
-  std::vector<double> F, delta, rhs, diag_shift;
-  std::vector<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
-  std::vector<int> expo;
-  std::vector<double> log_den;  // per row, 0: F[k] is final, else F[k] = ln(F[k] / log_den[k]) is still to be taken (see evaluate)
-  bool linear_mode = false;  // apply_a adds diag_shift (the linear form) to J
+  Buf<double> F, delta;
+  // The right-hand side of the current linear solve lives in F's storage (F
+  // is dead from the moment the right-hand side is formed from it until the
+  // next evaluate), and the linear form's diagonal shift exp(-F) - 1 is -rhs,
+  // so neither needs a vector of its own (fresh pages, see below).
+  Buf<double>& rhs = F;
+  Buf<double> mant;  // per cell: psi = mant 2^-expo (see evaluate)
+  Buf<int> expo;
+  Buf<double> log_den;  // per row, 0: F[k] is final, else F[k] = ln(F[k] / log_den[k]) is still to be taken (see evaluate)
+  bool linear_mode = false;  // apply_a adds the diagonal shift -rhs (the linear form) to J
   bool converged = false;  // did the last solve_step reach its tolerance
   int threads = 1;
   // BiCGStab's vectors, allocated once per map: fresh large allocations are
@@ -328,16 +349,16 @@ struct MultigridCache : SolverCache {
   // s = r - alpha v is formed in r's storage (r is dead until r = s - omega t), level
   // 0's x and b are the caller's vectors swapped in (precondition), and
   // Newton's undo copy lives in v_ (dead between two linear solves).
-  std::vector<double> r_, p_, v_, ph_, t_;
+  Buf<double> r_, p_, v_, ph_, t_;
   // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
   SetupScratch setup;
-  std::vector<int> order, bucket_head, bucket_next, bucket_item;
-  std::vector<double> tentative;
-  // resolve_multigrid's reachability search.
-  std::vector<std::uint8_t> reach;
+  Buf<int> order;
+  std::vector<int> bucket_head, bucket_next, bucket_item;  // grown, or reserved generously (see solve_multigrid_into)
+  // resolve_multigrid's reachability search (reach is the guess's valued flags too).
+  Buf<std::uint8_t> reach;
   std::vector<int> stack;
 
-  void build(const FreeMask& mask, std::size_t goal_cell, const std::vector<int>& order) {
+  void build(const FreeMask& mask, std::size_t goal_cell, const Buf<int>& order) {
     const double ta = thread_cpu_ms();
     width = mask.width;
     height = mask.height;
@@ -375,8 +396,7 @@ struct MultigridCache : SolverCache {
         if (mask.in_bounds(jx, jy) && index[jy * width + jx] >= 0) fine[k].nb[q] = index[jy * width + jx];
       }
     }
-    L.val.clear();  // level 0's values live in fine / fine_wd
-    fine_wd.assign(n, {0.0, 0.0, 0.0, 0.0});
+    L.val.clear();  // level 0's values live in fine
     active.assign(n, 1);
     const double tb = thread_cpu_ms();
     // Coarsen until a dense LU is cheap (every unknown is connected to the
@@ -430,10 +450,7 @@ struct MultigridCache : SolverCache {
     }
     F.assign(n, 0.0);
     delta.assign(n, 0.0);
-    rhs.assign(n, 0.0);
-    diag_shift.assign(n, 0.0);
     for (auto* v : {&r_, &p_, &v_, &ph_, &t_}) v->assign(n, 0.0);
-    reach.reserve(std::size_t(width) * height);  // untouched until a re-solve: no pages yet
     stack.reserve(std::size_t(n) + 1);
     if (trace_enabled()) {
       std::fprintf(stderr, "multigrid: set-up CPU ms: level 0 %.1f, coarse levels %.1f, vectors %.1f; rows (nnz):", tb - ta,
@@ -495,7 +512,7 @@ struct MultigridCache : SolverCache {
   void evaluate_row(const std::vector<double>& u, int k) {
     log_den[k] = 0.0;
     if (!active[k]) {
-      for (int q = 0; q < 4; ++q) fine_wd[k][q] = 0.0, fine[k].w[q] = 0.0f;
+      for (int q = 0; q < 4; ++q) fine[k].w[q] = 0.0f;
       F[k] = 0;
       return;
     }
@@ -545,9 +562,7 @@ struct MultigridCache : SolverCache {
     }
     const double inv = 1.0 / s;
     for (int q = 0; q < 4; ++q) {
-      const double v = fine[k].nb[q] != k ? -e[q] * inv : 0.0;
-      fine_wd[k][q] = v;
-      fine[k].w[q] = float(v);
+      fine[k].w[q] = fine[k].nb[q] != k ? float(-e[q] * inv) : 0.0f;
     }
   }
 
@@ -572,7 +587,7 @@ struct MultigridCache : SolverCache {
           if (!active[i]) continue;  // identity rows would fake a sink on the coarse level
           const int* m = &f.cmap[5 * std::size_t(i)];  // the diagonal, then fine[i]'s four (see build)
           c.val[m[0]] += 1.0;
-          for (int q = 0; q < 4; ++q) c.val[m[1 + q]] += fine_wd[i][q];
+          for (int q = 0; q < 4; ++q) c.val[m[1 + q]] += double(fine[i].w[q]);
         }
       } else {
         const int nnz = f.ptr[f.n];  // rows are contiguous: one loop, no row boundaries
@@ -598,7 +613,7 @@ struct MultigridCache : SolverCache {
     if (levels.size() == 1) {  // a map of at most kCoarsest unknowns: level 0 itself, from its rows
       for (int i = 0; i < cl.n; ++i) {
         A(i, i) = 1.0;  // J's unit diagonal; an inactive row is an identity row (its weights are 0)
-        for (int q = 0; q < 4; ++q) A(i, fine[i].nb[q]) += fine_wd[i][q];
+        for (int q = 0; q < 4; ++q) A(i, fine[i].nb[q]) += double(fine[i].w[q]);
       }
     } else {
       for (int i = 0; i < cl.n; ++i)
@@ -678,7 +693,7 @@ struct MultigridCache : SolverCache {
 
   // out = M^-1 in. The vectors are swapped in and out of level 0, not copied
   // (vcycle(0) reads b without writing it and overwrites all of x).
-  void precondition(std::vector<double>& in, std::vector<double>& out) {
+  void precondition(Buf<double>& in, Buf<double>& out) {
     std::swap(levels[0].b, in);
     std::swap(levels[0].x, out);
     vcycle(0);
@@ -702,20 +717,17 @@ struct MultigridCache : SolverCache {
   // guess is off (row sums exp(-F) - 1 of either sign), so it enters only the
   // outer Krylov product, as A = J + diag(exp(-F) - 1).
   void linearise() {
-    for (int k = 0; k < levels[0].n; ++k) {
-      diag_shift[k] = active[k] ? std::expm1(-F[k]) : 0.0;
-      rhs[k] = -diag_shift[k];
-    }
+    for (int k = 0; k < levels[0].n; ++k) rhs[k] = active[k] ? -std::expm1(-F[k]) : -0.0;  // in F's place
   }
-  void apply_a(const std::vector<double>& x, std::vector<double>& y) const {
+  void apply_a(const Buf<double>& x, Buf<double>& y) const {
     const int n = levels[0].n;
     for (int k = 0; k < n; ++k) {
       const int* nb = fine[k].nb;
-      const double* w = fine_wd[k].data();
-      y[k] = x[k] + (w[0] * x[nb[0]] + w[1] * x[nb[1]]) + (w[2] * x[nb[2]] + w[3] * x[nb[3]]);
+      const float* w = fine[k].w;
+      y[k] = x[k] + (double(w[0]) * x[nb[0]] + double(w[1]) * x[nb[1]]) + (double(w[2]) * x[nb[2]] + double(w[3]) * x[nb[3]]);
     }
     if (linear_mode)
-      for (int k = 0; k < n; ++k) y[k] += diag_shift[k] * x[k];
+      for (int k = 0; k < n; ++k) y[k] += -rhs[k] * x[k];  // the shift exp(-F) - 1
   }
 
   // BiCGStab, right preconditioned, for A delta = rhs from delta = 0, until
@@ -725,7 +737,7 @@ struct MultigridCache : SolverCache {
     const int n = levels[0].n;
     // s = r - alpha v overwrites r (r is not read again before r = s - omega t).
     auto &r = r_, &p = p_, &v = v_, &ph = ph_, &s = r_, &sh = ph_, &t = t_;
-    const std::vector<double>& rhat = rhs;
+    const Buf<double>& rhat = rhs;
     for (int i = 0; i < n; ++i) r[i] = rhs[i], p[i] = v[i] = delta[i] = 0.0;
     converged = true;
     if (done(r, delta)) return 0;
@@ -767,9 +779,9 @@ struct MultigridCache : SolverCache {
   // Newton's step J delta = -F to relative residual `rel` (2-norm).
   int newton_step(double rel, int max_it) {
     linear_mode = false;
-    for (int i = 0; i < levels[0].n; ++i) rhs[i] = -F[i];
+    for (int i = 0; i < levels[0].n; ++i) rhs[i] = -F[i];  // in place
     const double bnorm = std::sqrt(dot(rhs, rhs));
-    return solve_step([&](const std::vector<double>& r, const std::vector<double>&) { return std::sqrt(dot(r, r)) <= rel * bnorm; },
+    return solve_step([&](const Buf<double>& r, const Buf<double>&) { return std::sqrt(dot(r, r)) <= rel * bnorm; },
                       max_it);
   }
 
@@ -780,10 +792,10 @@ struct MultigridCache : SolverCache {
     const Level& L = levels[0];
     linear_mode = true;
     return solve_step(
-        [&](const std::vector<double>& r, const std::vector<double>& x) {
+        [&](const Buf<double>& r, const Buf<double>& x) {
           for (int k = 0; k < L.n; ++k) {
             const double phi = 1.0 + x[k];
-            if (!(std::abs(r[k]) <= tol * (1.0 + diag_shift[k]) * phi)) return false;  // also phi <= 0, NaN
+            if (!(std::abs(r[k]) <= tol * (1.0 - rhs[k]) * phi)) return false;  // exp(-F) phi; also phi <= 0, NaN
           }
           return true;
         },
@@ -831,7 +843,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
   long linear = 0;
   int steps = 0;
   double res = mg.evaluate(pot.u);
-  std::vector<double>& saved = mg.v_;  // dead between two linear solves
+  Buf<double>& saved = mg.v_;  // dead between two linear solves
   bool accurate = false;  // after a rejected step: solve the next one to the full linear tolerance
   while (res > opts.residual_tol) {
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
@@ -885,7 +897,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
 // opts.linear_max_iterations, so that the caller can fall back to Newton.
 bool linear_rounds(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st, double& res) {
   constexpr int kMaxRounds = 3;  // one does it on every map measured; more means U0 was not good enough
-  std::vector<double>& saved = mg.v_;  // dead between two linear solves
+  Buf<double>& saved = mg.v_;  // dead between two linear solves
   int rounds = 0;
   while (res > opts.residual_tol) {
     if (rounds >= kMaxRounds || !std::isfinite(res)) return false;
@@ -975,6 +987,11 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
   for (int m = 0; m <= 4; ++m)
     for (int k = 1; k + m <= 4; ++k)
       log_ratio[m][k] = std::log(m == 0 ? k / 4.0 : (2.0 - std::sqrt(std::max(0.0, 4.0 - double(m * k)))) / m);
+  // A cell's tentative value is kept in pot.u until it is valued (a flag per
+  // cell in the re-solve's reach array, unused here: 1 byte a cell instead of
+  // an 8-byte array of fresh pages).
+  Buf<std::uint8_t>& valued = mg->reach;
+  valued.assign(pot.u.size(), 0);
   auto guess = [&](int c) {
     const int ix = c % w, iy = c / w;
     double mu = kInf, un[4];
@@ -983,8 +1000,8 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
       const int jx = ix + d[q][0], jy = iy + d[q][1];
       un[q] = kInf;
       if (!mask.is_free(jx, jy)) continue;
-      un[q] = pot.u[jy * w + jx];
-      if (un[q] < kInf) mu = std::min(mu, un[q]), ++k;
+      const int j = jy * w + jx;
+      if (valued[j]) un[q] = pot.u[j], mu = std::min(mu, un[q]), ++k;
       else ++m;
     }
     if (k == 1) return mu - log_ratio[m][k];  // most cells: one valued neighbour, no exp or log
@@ -994,10 +1011,8 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
     const double ubar = mu - std::log(s / k);  // log-mean-exp of the valued neighbours
     return ubar - log_ratio[m][k];
   };
-  std::vector<int>& order = mg->order;
+  Buf<int>& order = mg->order;
   order.clear();
-  std::vector<double>& tentative = mg->tentative;
-  tentative.assign(pot.u.size(), kInf);
   // A bucket queue (Dial's algorithm) instead of a binary heap: the order
   // only has to be increasing to within a bucket width for the guess to be
   // consistent, and it is several times cheaper. Keys below the current
@@ -1017,24 +1032,23 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
     head[b] = int(item.size()) - 1;
   };
   push(0.0, int(gi), 0);
-  tentative[gi] = 0;
-  pot.u[gi] = kInf;
+  pot.u[gi] = 0;
   for (std::size_t cur = 0; cur < head.size(); ++cur) {
     while (head[cur] >= 0) {
       const int e = head[cur];
       head[cur] = next[e];
       const int c = item[e];
-      if (pot.u[c] < kInf) continue;  // valued already (an older entry)
-      pot.u[c] = tentative[c];
+      if (valued[c]) continue;  // valued already (an older entry)
+      valued[c] = 1;  // at its tentative value, in pot.u
       order.push_back(c);
       const int ix = c % w, iy = c / w;
       for (auto& q : d) {
         const int jx = ix + q[0], jy = iy + q[1];
         if (!mask.is_free(jx, jy)) continue;
         const int j = jy * w + jx;
-        if (pot.u[j] < kInf) continue;
-        tentative[j] = guess(j);
-        push(tentative[j], j, cur);
+        if (valued[j]) continue;
+        pot.u[j] = guess(j);
+        push(pot.u[j], j, cur);
       }
     }
   }
@@ -1073,7 +1087,7 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
     if (mask.in_bounds(c.x(), c.y())) pot.u[std::size_t(c.y()) * w + c.x()] = kInf;
   // Reachability changes only if the new cells cut the map; a breadth-first
   // search over the still-active unknowns finds the cut-off ones.
-  std::vector<std::uint8_t>& reach = mg->reach;
+  Buf<std::uint8_t>& reach = mg->reach;
   std::vector<int>& stack = mg->stack;
   reach.assign(pot.u.size(), 0);
   stack.assign(1, int(gi));
