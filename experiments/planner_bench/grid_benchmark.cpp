@@ -211,6 +211,8 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
       // Judged on its own path: the simplifier is for the sampling planners.
       r.path_m = lpath;
       if (lpath.empty()) r.failure = "no solution";
+      if (lap && lap->has_potential() && lap->last_solve().fell_back && !lap->last_solve().fallback_reason.empty())
+        r.note = lap->last_solve().solver + " solve, after: " + lap->last_solve().fallback_reason;
     } else if (pdef && pdef->hasExactSolution()) {
       const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
       if (path) {

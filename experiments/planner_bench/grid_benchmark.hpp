@@ -27,6 +27,7 @@ struct PlannerRun {
   std::string planner;  // laplace, astar, rrt, rrtconnect, rrtstar, informed_rrtstar, prmstar, bitstar
   bool success = false;
   std::string failure;  // why not, when !success
+  std::string note;     // laplace: how its potential was solved when not as configured (a fallback)
   double length_m = 0, clearance_m = 0, time_ms = 0;
   double replan_ms = std::numeric_limits<double>::quiet_NaN();
   std::vector<Eigen::Vector2d> path_m;

@@ -52,6 +52,7 @@ nlohmann::json result_json(const planning::PlanResult& r) {
                       {"newton_steps", r.solve.iterations},
                       {"unknowns", r.solve.unknowns},
                       {"descent_ms", r.descent_ms}};
+  if (!r.solve.fallback_reason.empty()) j["fallback_reason"] = r.solve.fallback_reason;
   if (r.ok()) {
     j["length_m"] = r.length_m;
     j["clearance_min_m"] = r.min_clearance_m;

@@ -36,6 +36,13 @@ namespace {
 
 constexpr int kResultVersion = 1;
 
+// A CSV field in quotes, its own quotes doubled (RFC 4180).
+std::string csv_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
 json num_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 double num_or_nan(const json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 
@@ -136,6 +143,7 @@ json run_map(const Options& o, const planning::PlanningOptions& popts, const Map
       pj["runs"].push_back({{"planner", run.planner},
                             {"success", run.success},
                             {"failure", run.failure},
+                            {"note", run.note},
                             {"length_m", run.length_m},
                             {"clearance_m", run.clearance_m},
                             {"time_ms", run.time_ms},
@@ -308,7 +316,8 @@ json merge(const Options& o) {
   std::vector<std::string> sets;
   json settings_all = json::object(), failed = json::array();
   std::ostringstream runs_csv;
-  runs_csv << "set,map,problem,planner,success,failure,length_m,optimal_m,clearance_m,time_ms,replan_ms\n";
+  runs_csv << "set,map,problem,planner,success,failure,length_m,optimal_m,clearance_m,time_ms,replan_ms,note\n";
+  std::vector<std::string> notes;  // laplace fallbacks, for summary.md
   int without_path = 0;
   for (const auto& m : maps) {
     const json r = read_result(result_path(o, m));
@@ -340,7 +349,11 @@ json merge(const Options& o) {
         if (std::isfinite(rp)) a.replan_ms.push_back(rp);
         runs_csv << m.set << "," << m.name << "," << pj["problem"].get<int>() << "," << planner << "," << (ok ? 1 : 0)
                  << "," << run["failure"].get<std::string>() << "," << len << "," << optimal_m << "," << cl << ","
-                 << tm << "," << (std::isfinite(rp) ? std::to_string(rp) : "") << "\n";
+                 << tm << "," << (std::isfinite(rp) ? std::to_string(rp) : "") << "," << csv_quoted(run.value("note", ""))
+                 << "\n";
+        if (!run.value("note", "").empty())
+          notes.push_back(m.set + "/" + m.name + " problem " + std::to_string(pj["problem"].get<int>()) + ", " +
+                          planner + ": " + run.value("note", ""));
       }
     }
   }
@@ -397,6 +410,10 @@ json merge(const Options& o) {
       md << "| " << pl << " | " << set << " | " << a.problems << " | " << f(100 * succ, 0) << " % | " << f(lr, 3)
          << " | " << f(cl, 3) << " | " << f(tm, 1) << " | " << f(rp, 1) << " |\n";
     }
+  if (!notes.empty()) {
+    md << "\n" << notes.size() << " run(s) where the Laplace potential was not solved as configured:\n\n";
+    for (const auto& n : notes) md << "- " << n << "\n";
+  }
   if (!failed.empty()) {
     md << "\n**" << failed.size() << " map(s) without a result** (left out of the table above):\n\n";
     for (const auto& fj : failed)

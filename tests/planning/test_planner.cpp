@@ -177,3 +177,54 @@ TEST_CASE("A* lengths equal the MovingAI scenarios' optimal_length on real maps"
     CHECK(std::abs(a->length_cells - s.optimal_length) <= 1e-3);
   }
 }
+
+TEST_CASE("a multigrid solve that fails falls back to the direct solve: the same field, the reason kept") {
+  const OccupancyGrid g = four_rooms();
+  PlanningOptions o;
+  o.newton_max_steps = 1;  // too few for any map: the multigrid solve throws
+  LaplacePlanner planner(g, o);
+  const PlanResult r = planner.plan(c(5, 5), c(35, 35));
+  REQUIRE_MESSAGE(r.ok(), r.message);
+  CHECK(r.solve.solver == "direct");
+  CHECK(r.solve.fell_back);
+  CHECK(r.solve.fallback_reason.find("Newton did not reach residual") != std::string::npos);
+  CHECK(r.solve.residual <= o.residual_tol);
+  // The field is the direct solve's, cell for cell.
+  const LogPotential d = solve_direct(planner.mask(), {35, 35});
+  double worst = 0;
+  for (std::size_t i = 0; i < d.u.size(); ++i)
+    if (std::isfinite(d.u[i])) worst = std::max(worst, std::abs(planner.potential().u[i] - d.u[i]));
+  CHECK(worst == 0.0);
+  // A re-plan whose warm multigrid re-solve fails falls back too.
+  const PlanResult r2 = planner.add_obstacles_and_replan({{20, 10}}, c(5, 5));  // closes one door
+  REQUIRE_MESSAGE(r2.ok(), r2.message);
+  CHECK(r2.solve.fell_back);
+  CHECK(r2.solve.residual <= o.residual_tol);
+  for (const auto& p : r2.path_m) CHECK((p - c(20, 10)).norm() > 0.5);  // not through the closed door
+  // With a solver that is given enough steps, no fallback.
+  LaplacePlanner normal(g, PlanningOptions{});
+  const PlanResult r3 = normal.plan(c(5, 5), c(35, 35));
+  REQUIRE(r3.ok());
+  CHECK_FALSE(r3.solve.fell_back);
+  CHECK(r3.solve.fallback_reason.empty());
+}
+
+TEST_CASE("the MovingAI problems where multigrid Newton failed are planned (cities/Denver_0_256, rooms/32room_007)") {
+  // Found by `bench-planners --maps-per-set 0 --per-map 5 --planners laplace,astar`: the 3 of 620 problems
+  // where the Laplace planner said "no solution" (Newton diverged or stalled).
+  const std::string dir = REQUIRE_SHARED_DATA("grid/movingai");
+  for (const auto& [name, from_end] : std::vector<std::pair<std::string, int>>{
+           {"cities/Denver_0_256", 5}, {"cities/Denver_0_256", 4}, {"rooms/32room_007", 3}}) {
+    const std::string base = dir + "/" + name + ".map";
+    const OccupancyGrid g = io::read_movingai_map(base);
+    const auto scen = io::read_movingai_scen(base + ".scen");
+    const auto& s = scen[scen.size() - std::size_t(from_end)];
+    const Eigen::Vector2i a = io::movingai_cell(s.start_x, s.start_y, g.height),
+                          b = io::movingai_cell(s.goal_x, s.goal_y, g.height);
+    LaplacePlanner planner(g, PlanningOptions{});
+    const PlanResult r = planner.plan(c(a.x(), a.y()), c(b.x(), b.y()));
+    CHECK_MESSAGE(r.ok(), (name + ": " + r.message));
+    CHECK(r.solve.residual <= 1e-6);
+    CHECK(r.length_m >= s.optimal_length * 0.9);
+  }
+}

@@ -45,6 +45,7 @@ class LaplacePlanner {
   const FreeMask& mask() const { return mask_; }
   const LogPotential& potential() const { return pot_; }
   bool has_potential() const { return have_pot_; }
+  const SolveStats& last_solve() const { return last_solve_; }  // of the potential in use
   const PlanningOptions& options() const { return opts_; }
   double radius_cells() const { return opts_.robot_radius_m / grid_.resolution_m; }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <string>
 
 #include "core/error.hpp"
 
@@ -42,31 +43,66 @@ LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const P
   return pot;
 }
 
+namespace {
+
+// The direct solve when it meets the tolerance; RuntimeError otherwise. The
+// LDL^T factor itself underflows in long corridors (fill entries are products
+// of ~0.27 per cell), so the direct solve is not log-safe on mazes: say so
+// instead of planning on a wrong field.
+void solve_direct_checked(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& out,
+                          SolveStats* stats, const std::string& context) {
+  SolveStats st;
+  LogPotential pot = solve_direct(mask, goal, &st);
+  if (!(st.residual <= opts.residual_tol))
+    throw RuntimeError(context + "planning: the direct solve reached residual " + std::to_string(st.residual) +
+                       " only (its factor underflows on long corridors)");
+  if (stats) *stats = st;
+  out = std::move(pot);
+}
+
+// The direct solve in place of a multigrid solve that failed with `why`.
+// Why fall back: a robot that cannot plan home is worse than one that plans
+// slowly, and the direct solve is exact wherever it does not underflow, which
+// covers the open maps where Newton has failed so far.
+SolveStats direct_fallback(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& out,
+                           const std::string& why, std::chrono::steady_clock::time_point t0) {
+  SolveStats st;
+  solve_direct_checked(mask, goal, opts, out, &st, why + "; then ");
+  st.fell_back = true;
+  st.fallback_reason = why;
+  st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+}  // namespace
+
 void solve_potential_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& out,
                           SolveStats* stats) {
   switch (opts.solver) {
-    case SolverKind::Direct: {
-      // The LDL^T factor itself underflows in long corridors (fill entries
-      // are products of ~0.27 per cell), so the direct solve is not log-safe
-      // on mazes: say so instead of planning on a wrong field.
-      SolveStats st;
-      LogPotential pot = solve_direct(mask, goal, &st);
-      if (!(st.residual <= opts.residual_tol))
-        throw RuntimeError("planning: the direct solve reached residual " + std::to_string(st.residual) +
-                           " only (its factor underflows on long corridors); use solver: multigrid");
-      if (stats) *stats = st;
-      out = std::move(pot);
-      return;
-    }
+    case SolverKind::Direct: solve_direct_checked(mask, goal, opts, out, stats, ""); return;
     case SolverKind::RedBlackSor: out = solve_red_black_sor(mask, goal, opts, stats); return;
     case SolverKind::Multigrid: break;
   }
-  solve_multigrid_into(mask, goal, opts, out, stats);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    solve_multigrid_into(mask, goal, opts, out, stats);
+    return;
+  } catch (const RuntimeError& e) {
+    const SolveStats st = direct_fallback(mask, goal, opts, out, e.what(), t0);
+    if (stats) *stats = st;
+  }
 }
 
 SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
                         const PlanningOptions& opts, LogPotential& pot) {
-  if (opts.solver == SolverKind::Multigrid) return resolve_multigrid(mask, newly_blocked, opts, pot);
+  if (opts.solver == SolverKind::Multigrid) {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      return resolve_multigrid(mask, newly_blocked, opts, pot);
+    } catch (const RuntimeError& e) {
+      return direct_fallback(mask, pot.goal, opts, pot, e.what(), t0);
+    }
+  }
   const auto t0 = std::chrono::steady_clock::now();
   SolveStats st;
   st.solver = "warm_worklist";

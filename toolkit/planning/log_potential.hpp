@@ -60,7 +60,8 @@ struct SolveStats {
   long linear_rounds = 0;      // multigrid: solves of the linear form that were kept (0: Newton alone)
   std::size_t unknowns = 0;  // free cells connected to the goal, goal excluded
   double time_ms = 0;
-  bool fell_back = false;    // warm re-solve gave up and did a full solve
+  bool fell_back = false;    // warm re-solve gave up and did a full solve, or the multigrid solve failed (below)
+  std::string fallback_reason;  // why the multigrid solver's answer was not used ("" when it was)
 };
 
 // The Gauss-Seidel value of free cell (ix, iy) from its 4 neighbours.
@@ -87,6 +88,11 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
 // than the arithmetic of a solve).
 void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& pot,
                           SolveStats* stats = nullptr);
+// The configured solver. When the multigrid solver fails (its Newton
+// iteration does not converge: measured on 3 of 620 MovingAI problems, e.g.
+// cities/Denver_0_256 with the goal in a corner), the direct solve takes over
+// (SolveStats::fell_back, fallback_reason); RuntimeError only when that
+// does not reach the residual either (it underflows on long corridors).
 LogPotential solve_potential(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts,
                              SolveStats* stats = nullptr);
 void solve_potential_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& pot,
