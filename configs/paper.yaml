@@ -244,8 +244,12 @@ mapping:
     match_information_scale: 0.3  # share of the point-to-line Hessian's information that counts (same 21 logs, 0.1 / 0.3 / 1.0:
                                   # logs missed 3 / 2 / 3, ICP ATE mean 0.010 / 0.011 / 0.015 m, followed-person cells 0 / 0 / 4)
     gate_chi2: 13.82          # 2-DoF chi-square 99.9 % (translation): beyond it, the match alone...
-    slide_sd_ratio: 2.0       # ...unless its sd along its weakest direction is >= this x across and it agrees with odometry across:
-                              # it slid along a corridor, the odometry's length is taken (0: off). Simulated, map-eval --no-pcl, off -> 2.0:
+    slide_sd_ratio: 1.5       # ...unless its sd along its weakest direction is >= this x across and it agrees with odometry across:
+                              # it slid along a corridor, the odometry's length is taken (0: off). Session 8, 2.0 -> 1.5 (77 logs, seeds 1-5 +
+                              # 7 scenarios): paper_corridor-12 (seed 4) ATE 0.093 -> 0.016 m, walls 98.12 -> 99.83 % (scans 257-262 slid 17 cm
+                              # at 1.7-2.0x), lookalike-2 (seed 3) 0.038 -> 0.006 m; worse: static_colour_object-8 (seed 1) 0.0087 -> 0.0113 m;
+                              # ICP ATE mean 0.0082 -> 0.0068 m, walls mean 99.89 -> 99.93 % (lowest 99.39), 75 of 77 both; 1.0: the same.
+                              # Session 7, off -> 2.0:
                               # ICP ATE mean seed 1 + 7 scenarios 0.0107 -> 0.0063 m, seed 2 0.0171 -> 0.0087 m; return_obstacle-2 person
                               # cells 2 -> 1; walls within a cell mean 99.81 -> 99.73 % (return_obstacle-3 99.94 -> 98.79) and 99.82 -> 99.90 %;
                               # 21 of 21, 13 of 14 both. 2.5: seed 2 ATE 0.0155 m (return_obstacle-2's slides claim 2.3-2.8x); 3: 0.0169 m

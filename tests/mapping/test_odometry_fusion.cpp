@@ -106,6 +106,36 @@ TEST_CASE("Beyond the gate, a match that slid along the direction it sees worst 
   CHECK(r.motion.y_m == doctest::Approx(want.y()).epsilon(1e-9));
 }
 
+TEST_CASE("A match seen twice as badly along as across, beyond the gate, slid at the default ratio") {
+  // paper_corridor-12 (seed 4) scan 257 in numbers: one 3 cm step from its
+  // keyframe, the match 3.8 cm behind the odometry along the corridor and
+  // 5 mm off across; it claims 6.4 mm along and 3.7 mm across, correlated
+  // 0.38 (eigen sd 6.6 / 3.3 mm: 1.99 x), the odometry 0.7 mm. By hand: the
+  // innovation nu = odometry - match = (38, 5.2) mm lies 5.9 mm across the
+  // weak direction (strong eigenvector (-0.287, 0.958)), within the gate
+  // there (12.6 mm), so the slid match is the odometry plus those 5.9 mm
+  // across: (30.2, 0) + 5.9 mm x (-0.287, 0.958) = (28.5, 5.7) mm.
+  FusionOptions opt;
+  opt.match_information_scale = 1.0;
+  REQUIRE(opt.slide_sd_ratio <= 1.99);
+  const Pose2 odo(0.0302, 0.0, 0.0);
+  const Eigen::Matrix3d D = diag(0.0007 * 0.0007, 0.0007 * 0.0007, 1.0);
+  Eigen::Matrix3d C = diag(0.0064 * 0.0064, 0.0037 * 0.0037, 1e-8);
+  C(0, 1) = C(1, 0) = 0.38 * 0.0064 * 0.0037;
+  const Pose2 match(0.0302 - 0.038, -0.0052, 0.0);
+  const FusedStep f = fuse_with_odometry(match, C, odo, D, opt);
+  CHECK_FALSE(f.fused);
+  REQUIRE(f.slid);
+  CHECK(f.motion.x_m == doctest::Approx(0.0285).epsilon(0.01));
+  CHECK(f.motion.y_m == doctest::Approx(0.0057).epsilon(0.03));
+  // At 2 (the ratio before): the match alone, 3.8 cm off.
+  FusionOptions two = opt;
+  two.slide_sd_ratio = 2.0;
+  const FusedStep g = fuse_with_odometry(match, C, odo, D, two);
+  CHECK_FALSE(g.slid);
+  CHECK(g.motion.x_m == match.x_m);
+}
+
 TEST_CASE("The keyframe filter composes odometry steps with standard deviations adding") {
   FusionOptions opt;  // 2 % + 0.1 mm per step; heading 0.1 deg/m + 0.02 deg per step
   KeyframeMotionFilter f(opt);

@@ -44,7 +44,7 @@ struct FusionOptions {
   // direction is at least this many times its sd across, and that agrees
   // with the odometry across (within the gate), slid: the odometry's
   // component along the weak direction is taken. 0: off (the match alone).
-  double slide_sd_ratio = 2.0;
+  double slide_sd_ratio = 1.5;
 };
 
 // Standard deviations of (x_m, y_m, theta_rad) of one odometry step.
