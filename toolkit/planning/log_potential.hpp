@@ -89,7 +89,7 @@ LogPotential solve_multigrid(const FreeMask& mask, Eigen::Vector2i goal, const P
 void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const PlanningOptions& opts, LogPotential& pot,
                           SolveStats* stats = nullptr);
 // The configured solver. When the multigrid solver fails (its Newton
-// iteration does not converge: measured on 3 of 620 MovingAI problems, e.g.
+// iteration stalls: measured on 6 of 620 MovingAI problems, e.g.
 // cities/Denver_0_256 with the goal in a corner), the direct solve takes over
 // (SolveStats::fell_back, fallback_reason); RuntimeError only when that
 // does not reach the residual either (it underflows on long corridors).

@@ -845,7 +845,22 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
   double res = mg.evaluate(pot.u);
   Buf<double>& saved = mg.v_;  // dead between two linear solves
   bool accurate = false;  // after a rejected step: solve the next one to the full linear tolerance
+  // A Newton iteration that has not improved on its best residual for
+  // kStallSteps accepted steps is cycling or diverging: it gives up then
+  // rather than after newton_max_steps, so that the caller's fallback (the
+  // direct solve) starts seconds earlier. Measured on every MovingAI map (620
+  // problems, bench-planners --maps-per-set 0 --per-map 5): 6 stall, all at
+  // their initial residual 0.80-0.85 (no step ever improved on the guess);
+  // 3 of them had reached the tolerance after 60 steps (failed) and 3 after
+  // 15-17 chaotic ones (cities/Denver_0_256's problem 2: residual 0.84, 23,
+  // 61, ... 3.2, 0.39, 0.036), so the fallback costs those a direct solve.
+  constexpr int kStallSteps = 10;
+  double best = res;
+  int since_best = 0;
   while (res > opts.residual_tol) {
+    if (since_best >= kStallSteps)
+      throw RuntimeError("planning: multigrid Newton stalled: no step below residual " + std::to_string(best) +
+                         " in the last " + std::to_string(kStallSteps) + " (" + std::to_string(steps) + " steps)");
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
       throw RuntimeError("planning: multigrid Newton did not reach residual " + std::to_string(opts.residual_tol) +
                          " in " + std::to_string(steps) + " steps (at " + std::to_string(res) + ")");
@@ -879,6 +894,9 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     }
     accurate = false;
     res = res_new;
+    if (res < best) best = res, since_best = 0;
+    else ++since_best;
+    if (trace_enabled() && since_best > 0) std::fprintf(stderr, "multigrid: %d steps without a new best\n", since_best);
   }
   st.residual = res;
   st.iterations += steps;
