@@ -225,6 +225,10 @@ TEST_CASE("the MovingAI problems where multigrid Newton failed are planned (citi
     const PlanResult r = planner.plan(c(a.x(), a.y()), c(b.x(), b.y()));
     CHECK_MESSAGE(r.ok(), (name + ": " + r.message));
     CHECK(r.solve.residual <= 1e-6);
+    // Since every step after a rejected Newton step is solved accurately, the
+    // multigrid solve itself converges here (the fallback is not needed).
+    CHECK_MESSAGE(r.solve.solver == "multigrid", (name + ": " + r.solve.fallback_reason));
+    CHECK_FALSE(r.solve.fell_back);
     CHECK(r.length_m >= s.optimal_length * 0.9);
   }
 }

@@ -844,7 +844,16 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
   int steps = 0;
   double res = mg.evaluate(pot.u);
   Buf<double>& saved = mg.v_;  // dead between two linear solves
-  bool accurate = false;  // after a rejected step: solve the next one to the full linear tolerance
+  // After a rejected step every later step is solved to the full linear
+  // tolerance. Why not only the next one (as until session 8): on three of
+  // 620 MovingAI problems (cities/Denver_0_256 scenarios 935 and 936,
+  // rooms/32room_007 scenario 1967) the loose steps after an accurate one
+  // threw the residual up again (to 8e3), Newton cycled and gave up after 60
+  // steps. Accurate Newton steps converge monotonically from above on this
+  // convex equation with an M-matrix Jacobian (see the header), and they did:
+  // 8, 8 and 11 steps (residual 2.3e-7, 1.6e-7, 5.0e-7). No step is rejected
+  // on the maps the benchmarks time, so their figures are unchanged.
+  bool accurate = false;
   while (res > opts.residual_tol) {
     if (steps >= opts.newton_max_steps || !std::isfinite(res))
       throw RuntimeError("planning: multigrid Newton did not reach residual " + std::to_string(opts.residual_tol) +
@@ -855,7 +864,8 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
     // Inexact Newton: far from the solution the linearisation, not the
     // linear solve, limits the step, so the linear tolerance follows the
     // residual (Eisenstat and Walker's idea, in its simplest form). A loose
-    // solve can give a wild step; such a step is undone and redone accurately.
+    // solve can give a wild step; such a step is undone and redone
+    // accurately, and so is every step after it (see `accurate`).
     const double rel = accurate ? opts.newton_linear_rel : std::clamp(0.5 * res, opts.newton_linear_rel, 0.5);
     const int its = mg.newton_step(rel, accurate ? 300 : std::max(1, opts.newton_linear_iterations));
     linear += its;
@@ -877,7 +887,6 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
       accurate = true;
       continue;
     }
-    accurate = false;
     res = res_new;
   }
   st.residual = res;
