@@ -10,7 +10,7 @@ namespace tagalong {
 namespace {
 
 struct AblateCmd {
-  std::string logs, config = "configs/ablation.yaml", out = "ablate-out", model;
+  std::string logs, config, out = "ablate-out", model;  // config "": ablation::default_config()
   int threads = 0;
   bool json = false;
   std::size_t stop_after = 0;
@@ -23,7 +23,9 @@ int run_ablate(const AblateCmd& c) {
   o.model = c.model;
   o.threads = c.threads > 0 ? c.threads : default_threads();
   o.stop_after = c.stop_after;
-  o = ablation::options_from_config(c.config, o);
+  // Not a path relative to the working directory: ablate run from anywhere
+  // (or installed, without the source tree) finds the same default.
+  o = ablation::options_from_config(c.config.empty() ? ablation::default_config() : c.config, o);
   const auto st = ablation::run_batch(o);
   std::string md;
   const auto j = ablation::merge(o, &md);
@@ -39,8 +41,9 @@ CommandRegistrar reg{"ablate", "Run every cue subset over every log and merge th
                      [](CLI::App& sub) {
                        auto c = std::make_shared<AblateCmd>();
                        sub.add_option("--logs", c->logs, "Folder of HDF5 logs (e.g. tagalong simulate --suite)")->required();
-                       sub.add_option("--config", c->config, "Ablation config (base tracker config + section ablation)")
-                           ->capture_default_str();
+                       sub.add_option("--config", c->config,
+                                      "Ablation config (base tracker config + section ablation; default: the source "
+                                      "tree's configs/ablation.yaml, or the paper's defaults without it)");
                        sub.add_option("--out", c->out, "Output folder (results/ holds one file per log and subset)")
                            ->capture_default_str();
                        sub.add_option("--model", c->model, "Boosted HOG classifier; without it subsets with H fail");

@@ -117,3 +117,20 @@ TEST_CASE("Ablation batch: a pair's results do not depend on which other subsets
   REQUIRE(b.size() == 8);  // 4 logs x 2 subsets
   for (const auto& [name, r] : b) CHECK(a.at(name) == r);
 }
+
+TEST_CASE("ablate without --config, run from another folder, takes the source tree's configs/ablation.yaml") {
+  test::TempDir d("ablate-default");
+  make_logs(d);
+  // From the temporary folder, where no configs/ablation.yaml lies below the working directory.
+  const std::string cmd = "cd " + d.path.string() + " && " + test::tagalong_bin() + " ablate --logs logs --out out " +
+                          "--threads 1 --json > j.json 2> e.txt";
+  const int st = std::system(cmd.c_str());
+  CAPTURE(test::read_text(d.file("e.txt")));
+  REQUIRE(WIFEXITED(st));
+  REQUIRE(WEXITSTATUS(st) == 0);
+  const json j = json::parse(test::read_text(d.file("j.json")));
+  // configs/ablation.yaml's seven subsets, each scored (those with H fail without --model).
+  REQUIRE(j["subsets"].size() == 7);
+  for (const auto& s : j["subsets"])
+    if (s["cues"].get<std::string>().find('H') == std::string::npos) CHECK(s["table1"].is_number());
+}
