@@ -63,6 +63,7 @@ int run_map_eval(const MapEvalOptions& o) {
   if (!o.no_pcl && opt.pcl_icp.available()) matchers.push_back(mapping::Matcher::PclIcp);
   nlohmann::json j;
   j["logs"] = nlohmann::json::array();
+  j["failed"] = nlohmann::json::array();  // the logs that could not be evaluated, and why
   int failed = 0, done = 0;
   for (const auto& path : o.logs) {
     eval::LogEval le;
@@ -87,6 +88,7 @@ int run_map_eval(const MapEvalOptions& o) {
     } catch (const std::exception& e) {
       ++failed;
       std::cerr << "map-eval: " << path << ": " << e.what() << " (skipped)\n";
+      j["failed"].push_back({{"log", path}, {"error", e.what()}});
       continue;
     }
     ++done;

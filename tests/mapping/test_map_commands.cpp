@@ -41,6 +41,9 @@ TEST_CASE("tagalong map and map-eval on a made HDF5 log") {
   std::ifstream in(dir.file("eval.json"));
   const auto j = nlohmann::json::parse(in);
   REQUIRE(j["logs"].size() == 1);  // the missing log is reported and skipped
+  REQUIRE(j["failed"].size() == 1);  // ...with its cause
+  CHECK(j["failed"][0]["log"] == dir.file("missing.log"));
+  CHECK(j["failed"][0]["error"].get<std::string>().find("missing.log") != std::string::npos);
   const auto& l = j["logs"][0];
   CHECK(l["scans"] == 25);
   REQUIRE(l["methods"].size() >= 2);
