@@ -198,6 +198,10 @@ mapping:
                               # corridor). Seeds 1-5 + 7 scenarios, 0 -> 0.15: 75 of 77 both, return_obstacle-9 person cells 2 -> 1, ICP ATE mean
                               # 0.0086 -> 0.0082 m (return_obstacle-1 0.022 -> 0.009, -3 0.026 -> 0.018; worse: return_obstacle-5 (seed 3)
                               # 0.007 -> 0.013); only return_obstacle logs change. 0.3: the same but seed 1 ATE 0.0073 -> 0.0076 m
+                              # A revisit match weak along one direction (fusion.slide_sd_ratio, sd >= 1.5 x across) corrects only across it
+                              # (session 8): 77 logs 75 -> 76 of 77 (return_obstacle-9 1 -> 0 person cells), ICP ATE mean 0.0068 -> 0.0060 m,
+                              # walls mean 99.93 -> 99.92 %; worse: return_obstacle-2 (seed 2) 1 -> 2 person cells, return_obstacle-1 (seed 4)
+                              # 0.009 -> 0.012 m, paper_corridor-2 (seed 4) 0.007 -> 0.011 m. Revisit off instead: 76 of 77, 0.0063 m
   points:
     max_range_m: 30.0         # farther returns are too sparse to match
     normal_half_window: 3     # line fit over 7 neighbouring beams
@@ -249,6 +253,7 @@ mapping:
                               # 7 scenarios): paper_corridor-12 (seed 4) ATE 0.093 -> 0.016 m, walls 98.12 -> 99.83 % (scans 257-262 slid 17 cm
                               # at 1.7-2.0x), lookalike-2 (seed 3) 0.038 -> 0.006 m; worse: static_colour_object-8 (seed 1) 0.0087 -> 0.0113 m;
                               # ICP ATE mean 0.0082 -> 0.0068 m, walls mean 99.89 -> 99.93 % (lowest 99.39), 75 of 77 both; 1.0: the same.
+                              # The same ratio tells a revisit match's weak direction (revisit above).
                               # Session 7, off -> 2.0:
                               # ICP ATE mean seed 1 + 7 scenarios 0.0107 -> 0.0063 m, seed 2 0.0171 -> 0.0087 m; return_obstacle-2 person
                               # cells 2 -> 1; walls within a cell mean 99.81 -> 99.73 % (return_obstacle-3 99.94 -> 98.79) and 99.82 -> 99.90 %;

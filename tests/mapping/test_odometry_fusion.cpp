@@ -136,6 +136,25 @@ TEST_CASE("A match seen twice as badly along as across, beyond the gate, slid at
   CHECK(g.motion.x_m == match.x_m);
 }
 
+TEST_CASE("weak_direction finds a covariance's best and worst seen directions and their ratio") {
+  // sd 8 mm along 30 deg, 2 mm across (4x): weak at 1.5 and 3.9, not at 4.1.
+  const double a = 30 * kDeg;
+  const Eigen::Vector2d along(std::cos(a), std::sin(a)), across(-std::sin(a), std::cos(a));
+  const Eigen::Matrix2d C = 0.008 * 0.008 * along * along.transpose() + 0.002 * 0.002 * across * across.transpose();
+  const WeakDirection w = weak_direction(C, 1.5);
+  CHECK(w.weak);
+  CHECK(std::abs(w.along.dot(along)) == doctest::Approx(1.0).epsilon(1e-9));
+  CHECK(std::abs(w.strong.dot(across)) == doctest::Approx(1.0).epsilon(1e-9));
+  CHECK(w.var_along == doctest::Approx(0.008 * 0.008).epsilon(1e-9));
+  CHECK(w.var_strong == doctest::Approx(0.002 * 0.002).epsilon(1e-9));
+  CHECK(weak_direction(C, 3.9).weak);
+  CHECK_FALSE(weak_direction(C, 4.1).weak);
+  CHECK_FALSE(weak_direction(C, 0).weak);  // 0: off
+  // Equal both ways (a room's corner): never weak.
+  CHECK_FALSE(weak_direction(Eigen::Matrix2d::Identity() * 1e-6, 1.0 + 1e-9).weak);
+  CHECK_FALSE(weak_direction(Eigen::Matrix2d::Constant(NAN), 1.5).weak);
+}
+
 TEST_CASE("The keyframe filter composes odometry steps with standard deviations adding") {
   FusionOptions opt;  // 2 % + 0.1 mm per step; heading 0.1 deg/m + 0.02 deg per step
   KeyframeMotionFilter f(opt);

@@ -348,3 +348,52 @@ TEST_CASE("A box that appeared between the passes leaves the revisit match to th
   }
   CHECK(placed >= 3);
 }
+
+TEST_CASE("A revisit in a featureless corridor corrects across it, not along it") {
+  // Two walls 2 m apart along x, 40 m long (their ends out of reach): out
+  // from x = 1 to 8 at y = 0.3 facing +x, a turn on the spot, back facing -x.
+  // The way back's odometry drifts 2 mm per 0.1 m step to the right of its
+  // heading (+y world) and 2 mm per step short (6.8 cm by x = 6.5). The
+  // revisits see the same walls as the outward pass: they pull the way
+  // back's y toward the outward pass's, and leave the length where the
+  // keyframe chain had it. (In these exact scans PLICP's degeneracy test
+  // already keeps the length; where noisy wall normals claim information
+  // along the corridor, weak_direction (test_odometry_fusion.cpp) takes it
+  // out.)
+  const scene::MadeScene s = scene::corridor_scene(40.0, 2.0);
+  scene::ScanSpec spec;
+  spec.range_max_m = 8.0;
+  Log log;
+  std::vector<Pose2> truth;
+  for (int i = 0; i <= 70; ++i) truth.emplace_back(1.0 + 0.1 * i, 0.3, 0.0);
+  for (int i = 1; i <= 18; ++i) truth.emplace_back(8.0, 0.3, 10 * kDeg * i);
+  for (int i = 1; i <= 70; ++i) truth.emplace_back(8.0 - 0.1 * i, 0.3, M_PI);
+  const std::size_t way_back = 71 + 18;
+  Pose2 odo = truth[0];
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    if (k > 0) {
+      Pose2 st = truth[k - 1].between(truth[k]);
+      if (k >= way_back) st = Pose2(st.x_m - 0.002, st.y_m - 0.002, st.theta_rad);
+      odo = odo * st;
+    }
+    log.reference_poses.push_back(truth[k]);
+    log.scan_odometry.push_back(odo);
+    log.scans.push_back(scene::cast_scan(s, truth[k], spec));
+  }
+  MappingOptions opt;
+  REQUIRE(opt.revisit.min_path_m > 0);
+  const TrajectoryResult on = build_trajectory(log, Matcher::PlIcp, opt);
+  opt.revisit.min_path_m = -1;
+  const TrajectoryResult off = build_trajectory(log, Matcher::PlIcp, opt);
+  std::size_t placed = 0;
+  double y_on = 0, y_off = 0;
+  for (std::size_t k = way_back; k < truth.size(); ++k) {
+    CHECK(std::abs(on.poses[k].x_m - off.poses[k].x_m) < 1e-4);
+    y_on = std::max(y_on, std::abs(on.poses[k].y_m - 0.3));
+    y_off = std::max(y_off, std::abs(off.poses[k].y_m - 0.3));
+    placed += on.reports[k].revisited_scan >= 0;
+  }
+  CHECK(placed >= 3);
+  CHECK(y_off > 0.004);      // the keyframe chain's across error...
+  CHECK(y_on < 0.6 * y_off); // ...pulled back by the revisits
+}

@@ -10,6 +10,18 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 }
 
+WeakDirection weak_direction(const Eigen::Matrix2d& translation_cov, double sd_ratio) {
+  WeakDirection w;
+  if (!translation_cov.allFinite()) return w;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(translation_cov);
+  w.var_strong = es.eigenvalues()(0);
+  w.var_along = es.eigenvalues()(1);
+  w.strong = es.eigenvectors().col(0);
+  w.along = es.eigenvectors().col(1);
+  w.weak = sd_ratio > 0 && w.var_strong > 0 && w.var_along >= sd_ratio * sd_ratio * w.var_strong;
+  return w;
+}
+
 Eigen::Vector3d odometry_step_sigma(const Pose2& step, const FusionOptions& opt) {
   const double d = step.translation().norm();
   const double st = opt.odometry_sigma_rel * d + opt.odometry_sigma_floor_m;
@@ -38,14 +50,11 @@ FusedStep fuse_with_odometry(const Pose2& match, const Eigen::Matrix3d& match_co
     // 6-7 mm, odometry 1-4 mm), drawing the way back's walls a cell off
     // into the followed person's cells.
     if (opt.slide_sd_ratio > 0) {
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C.topLeftCorner<2, 2>());
-      const double var_strong = es.eigenvalues()(0), var_weak = es.eigenvalues()(1);
-      const Eigen::Vector2d strong = es.eigenvectors().col(0), weak = es.eigenvectors().col(1);
-      const double across = nu.dot(strong);
-      const double var_across = var_strong + strong.dot(odometry_cov.topLeftCorner<2, 2>() * strong);
-      if (var_strong > 0 && var_weak >= opt.slide_sd_ratio * opt.slide_sd_ratio * var_strong &&
-          across * across <= opt.gate_chi2 * var_across) {
-        const Eigen::Vector2d t = match.translation() + nu.dot(weak) * weak;
+      const WeakDirection w = weak_direction(C.topLeftCorner<2, 2>(), opt.slide_sd_ratio);
+      const double across = nu.dot(w.strong);
+      const double var_across = w.var_strong + w.strong.dot(odometry_cov.topLeftCorner<2, 2>() * w.strong);
+      if (w.weak && across * across <= opt.gate_chi2 * var_across) {
+        const Eigen::Vector2d t = match.translation() + nu.dot(w.along) * w.along;
         out.motion = Pose2(t.x(), t.y(), match.theta_rad);
         out.slid = true;
       }

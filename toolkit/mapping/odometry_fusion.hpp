@@ -47,6 +47,16 @@ struct FusionOptions {
   double slide_sd_ratio = 1.5;
 };
 
+// The directions a match's translation covariance (its top-left 2x2) sees
+// best and worst, and whether the worst is seen at least `sd_ratio` times
+// worse (in sd) than the best: a corridor's length (FusionOptions::slide_sd_ratio).
+struct WeakDirection {
+  bool weak = false;
+  Eigen::Vector2d strong = Eigen::Vector2d::UnitX(), along = Eigen::Vector2d::UnitY();  // unit vectors
+  double var_strong = 0, var_along = 0;
+};
+WeakDirection weak_direction(const Eigen::Matrix2d& translation_cov, double sd_ratio);
+
 // Standard deviations of (x_m, y_m, theta_rad) of one odometry step.
 Eigen::Vector3d odometry_step_sigma(const Pose2& step, const FusionOptions& opt);
 

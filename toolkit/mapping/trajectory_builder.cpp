@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "mapping/free_space_violations.hpp"
+#include "mapping/odometry_fusion.hpp"
 #include "mapping/scan_score.hpp"
 
 namespace tagalong::mapping {
@@ -175,7 +176,19 @@ bool revisit(const OldKeys& old_keys, const LaserScan& like, const ScanPoints& c
   if (opt.match_free_space_margin >= 0 &&
       more_in_free_space(old_view, cur_same, Pose2(), r.motion, opt.match_free_space_margin))
     return false;
-  const Pose2 part(rv.gain * r.motion.x_m, rv.gain * r.motion.y_m, rv.gain * r.motion.theta_rad);
+  // A match that sees one direction much worse than the other (a
+  // corridor's length: its information there comes from the walls' noisy
+  // normals, as at fusion.slide_sd_ratio) corrects only across it: facing
+  // the other way on the way back, nothing pins the length of what the old
+  // passes saw. return_obstacle-9 (seed 5): revisits moved the way back 1-2
+  // cm along the corridor, the wrong way, leaving a wall cell in the
+  // followed person's.
+  Eigen::Vector2d t = r.motion.translation();
+  if (opt.fusion.slide_sd_ratio > 0) {
+    const WeakDirection w = weak_direction(r.covariance.topLeftCorner<2, 2>(), opt.fusion.slide_sd_ratio);
+    if (w.weak) t = t.dot(w.strong) * w.strong;
+  }
+  const Pose2 part(rv.gain * t.x(), rv.gain * t.y(), rv.gain * r.motion.theta_rad);
   res.poses[k] = here * part;
   res.increments[k] = res.poses[k - 1].between(res.poses[k]);
   res.reports[k].revisited_scan = long(near.front().second->k);
