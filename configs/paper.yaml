@@ -254,6 +254,11 @@ mapping:
                               # at 1.7-2.0x), lookalike-2 (seed 3) 0.038 -> 0.006 m; worse: static_colour_object-8 (seed 1) 0.0087 -> 0.0113 m;
                               # ICP ATE mean 0.0082 -> 0.0068 m, walls mean 99.89 -> 99.93 % (lowest 99.39), 75 of 77 both; 1.0: the same.
                               # The same ratio tells a revisit match's weak direction (revisit above).
+    max_slip_fraction: 0.75   # beyond the gate and no slide, a match this share of the odometry's distance from the keyframe...
+    max_slip_floor_m: 0.01    # ...plus this away from the odometry implies a slip the wheels do not make: odometry (0: off). Session 8:
+                              # lookalike-11 (seed 6) scan 244 locked 13.75 cm off on 13.6 cm driven (aliasing): ATE 0.062 ->
+                              # 0.006 m, walls 97.33 -> 99.86 %; seeds 1-5, 7 and the 7 scenarios (91 logs with seed 6): no other log changes
+                              # (seed 6: 13 -> 14 of 14). 0.2: the same. The wheel-slip case kept: 0.3 m on 0.5 m (60 %) stays the match's
                               # Session 7, off -> 2.0:
                               # ICP ATE mean seed 1 + 7 scenarios 0.0107 -> 0.0063 m, seed 2 0.0171 -> 0.0087 m; return_obstacle-2 person
                               # cells 2 -> 1; walls within a cell mean 99.81 -> 99.73 % (return_obstacle-3 99.94 -> 98.79) and 99.82 -> 99.90 %;

@@ -33,6 +33,8 @@ TEST_CASE("configs/paper.yaml mapping section equals the built-in defaults, unkn
   CHECK(o.fusion.match_information_scale == d.fusion.match_information_scale);
   CHECK(o.fusion.gate_chi2 == d.fusion.gate_chi2);
   CHECK(o.fusion.slide_sd_ratio == d.fusion.slide_sd_ratio);
+  CHECK(o.fusion.max_slip_fraction == d.fusion.max_slip_fraction);
+  CHECK(o.fusion.max_slip_floor_m == d.fusion.max_slip_floor_m);
   CHECK(o.icp.max_iterations == d.icp.max_iterations);
   CHECK(o.icp.max_corr_dist_start_m == d.icp.max_corr_dist_start_m);
   CHECK(o.icp.max_corr_dist_end_m == d.icp.max_corr_dist_end_m);
@@ -151,6 +153,7 @@ TEST_CASE("every fusion key is read and validated") {
             .fusion.slide_sd_ratio == 0);
   for (const char* bad : {"{fusion: {match_information_scale: 0}}", "{fusion: {odometry_sigma_floor_m: 0}}",
                           "{fusion: {odometry_sigma_rel: -0.1}}", "{fusion: {gate_chi2: -1}}",
-                          "{fusion: {min_pairs: 30}}", "{fusion: {slide_sd_ratio: 0.5}}", "{fusion: {slide_sd_ratio: -1}}"})
+                          "{fusion: {min_pairs: 30}}", "{fusion: {slide_sd_ratio: 0.5}}", "{fusion: {slide_sd_ratio: -1}}",
+                          "{fusion: {max_slip_fraction: -0.1}}", "{fusion: {max_slip_floor_m: -0.01}}"})
     CHECK_THROWS_AS(MappingOptions::from_yaml(ConfigReader(YAML::Load(bad), "x.yaml", "mapping")), InputError);
 }

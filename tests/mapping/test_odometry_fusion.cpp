@@ -67,6 +67,7 @@ TEST_CASE("Beyond the gate, a match that slid along the direction it sees worst 
   // 5 cm ahead along the corridor (50 sigma) and 1 mm off across (0.4 sigma).
   FusionOptions opt;
   opt.match_information_scale = 1.0;
+  opt.max_slip_fraction = 0;  // the slide rule alone (a 5 cm slip on 3.4 cm is beyond the slip bound: tested below)
   const Eigen::Matrix3d D = diag(1e-6, 1e-6, 1.0);
   const Pose2 odo(0.034, 0.0, 0.0);
   const Eigen::Matrix3d C = diag(0.007 * 0.007, 0.0025 * 0.0025, 1e-8);
@@ -117,6 +118,7 @@ TEST_CASE("A match seen twice as badly along as across, beyond the gate, slid at
   // across: (30.2, 0) + 5.9 mm x (-0.287, 0.958) = (28.5, 5.7) mm.
   FusionOptions opt;
   opt.match_information_scale = 1.0;
+  opt.max_slip_fraction = 0;  // the slide rule alone
   REQUIRE(opt.slide_sd_ratio <= 1.99);
   const Pose2 odo(0.0302, 0.0, 0.0);
   const Eigen::Matrix3d D = diag(0.0007 * 0.0007, 0.0007 * 0.0007, 1.0);
@@ -220,4 +222,30 @@ TEST_CASE("A match weak along a corridor and trailing there does not hold the fi
   CHECK(worst < 0.003);
   CHECK(worst > 0.001);
   CHECK(f.motion().y_m == doctest::Approx(0.0005).epsilon(0.01));  // the match's
+}
+
+TEST_CASE("Beyond the gate, a match implying a slip the wheels do not make gives way to the odometry") {
+  // lookalike-11 (seed 6) scan 244 in numbers: 13.6 cm driven from the
+  // keyframe, the match 13.75 cm short and 1.4 cm across, seen equally well
+  // both ways (no slide). The bound: 0.75 x 13.6 + 1 cm = 11.2 cm < 13.8 cm:
+  // the odometry's translation, the match's heading.
+  FusionOptions opt;
+  opt.match_information_scale = 1.0;
+  const Pose2 odo(0.136, 0.0, 0.0);
+  const Eigen::Matrix3d D = diag(0.001 * 0.001, 0.001 * 0.001, 1.0);
+  const Eigen::Matrix3d C = diag(0.003 * 0.003, 0.003 * 0.003, 1e-8);
+  const FusedStep f = fuse_with_odometry(Pose2(-0.0015, -0.014, 0.1 * kDeg), C, odo, D, opt);
+  CHECK_FALSE(f.fused);
+  REQUIRE(f.slid);
+  CHECK(f.motion.x_m == 0.136);
+  CHECK(f.motion.y_m == 0.0);
+  CHECK(f.motion.theta_rad == 0.1 * kDeg);
+  // 8 cm off (within 11.2 cm): a slip the wheels can make, the match alone.
+  const FusedStep g = fuse_with_odometry(Pose2(0.056, 0.0, 0.0), C, odo, D, opt);
+  CHECK_FALSE(g.slid);
+  CHECK(g.motion.x_m == 0.056);
+  // Off: the match alone.
+  FusionOptions off = opt;
+  off.max_slip_fraction = 0;
+  CHECK(fuse_with_odometry(Pose2(-0.0015, -0.014, 0), C, odo, D, off).motion.x_m == -0.0015);
 }

@@ -82,7 +82,7 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   const ConfigReader f = c.child("fusion");
   f.allow_only({"enabled", "odometry_sigma_rel", "odometry_sigma_floor_m", "odometry_turn_sigma_rel",
                 "odometry_heading_sigma_deg_per_m", "odometry_heading_sigma_floor_deg", "match_information_scale",
-                "gate_chi2", "slide_sd_ratio"});
+                "gate_chi2", "slide_sd_ratio", "max_slip_fraction", "max_slip_floor_m"});
   f.get("enabled", o.fusion.enabled);
   f.get("odometry_sigma_rel", o.fusion.odometry_sigma_rel);
   f.get("odometry_sigma_floor_m", o.fusion.odometry_sigma_floor_m);
@@ -92,6 +92,10 @@ MappingOptions MappingOptions::from_yaml(const ConfigReader& c) {
   f.get("match_information_scale", o.fusion.match_information_scale);
   f.get("gate_chi2", o.fusion.gate_chi2);
   f.get("slide_sd_ratio", o.fusion.slide_sd_ratio);
+  f.get("max_slip_fraction", o.fusion.max_slip_fraction);
+  f.get("max_slip_floor_m", o.fusion.max_slip_floor_m);
+  if (!(o.fusion.max_slip_fraction >= 0)) f.fail("max_slip_fraction", "must be non-negative (0: off)");
+  if (!(o.fusion.max_slip_floor_m >= 0)) f.fail("max_slip_floor_m", "must be non-negative");
   for (const char* k : {"odometry_sigma_rel", "odometry_turn_sigma_rel", "odometry_heading_sigma_deg_per_m"}) {
     double v = 0;
     f.get(k, v);

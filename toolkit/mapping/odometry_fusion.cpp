@@ -59,6 +59,11 @@ FusedStep fuse_with_odometry(const Pose2& match, const Eigen::Matrix3d& match_co
         out.slid = true;
       }
     }
+    if (!out.slid && opt.max_slip_fraction > 0 &&
+        nu.norm() > opt.max_slip_fraction * odometry.translation().norm() + opt.max_slip_floor_m) {
+      out.motion = Pose2(odometry.x_m, odometry.y_m, match.theta_rad);
+      out.slid = true;
+    }
     return out;
   }
   // The match's translation updated by the odometry's (Kalman gain

@@ -45,6 +45,14 @@ struct FusionOptions {
   // with the odometry across (within the gate), slid: the odometry's
   // component along the weak direction is taken. 0: off (the match alone).
   double slide_sd_ratio = 1.5;
+  // Beyond the gate and no slide, a match whose translation lies more than
+  // max_slip_fraction x the odometry's distance from the keyframe plus
+  // max_slip_floor_m from the odometry's implies a wheel slip the wheels do
+  // not make (an aliased lock: lookalike-11, seed 6, scan 244: 13.75 cm on
+  // 13.6 cm driven): the odometry's translation is taken, the match's
+  // heading kept. 0: off (the match alone).
+  double max_slip_fraction = 0.75;
+  double max_slip_floor_m = 0.01;
 };
 
 // The directions a match's translation covariance (its top-left 2x2) sees
@@ -63,7 +71,8 @@ Eigen::Vector3d odometry_step_sigma(const Pose2& step, const FusionOptions& opt)
 struct FusedStep {
   Pose2 motion;
   bool fused = false;       // false: outside the gate or no usable covariance (the match is returned)
-  bool slid = false;        // outside the gate, along the match's weak direction: odometry there (slide_sd_ratio)
+  bool slid = false;        // outside the gate, along the match's weak direction: odometry there (slide_sd_ratio),
+                            // or everywhere when the match implies an implausible slip (max_slip_fraction)
   double mahalanobis2 = 0;  // of the translation innovation under both covariances
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Constant(NAN);  // of the fused motion (when fused)
 };
