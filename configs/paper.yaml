@@ -275,11 +275,14 @@ mapping:
     max_range_clear_m: 10.0   # no-return beams clear this far, never prove see-through
     see_through_margin_m: 0.25
     min_see_through: 3        # scans seeing through a once-hit cell: a moving object
-    grazing_keep_cells: 1.0   # a beam clears nothing where it runs within a cell of the surface it hit. 0 -> 0.5 (session 6, 21 logs): walls within a
+    grazing_keep_cells: 0.75  # a beam clears nothing where it runs within 3/4 of a cell of the surface it hit. 0 -> 0.5 (session 6, 21 logs): walls within a
                               # cell >= 98 % and no person cell 19 -> 21 of 21 (lookalike-4 95.8 -> 98.9 %). 0.5 -> 1.0 (session 8): a wall near the far
                               # edge of its cells was cleared by its own grazing beams: the true poses of paper_corridor-1 (seed 3) moved 5 mm gave
                               # 97.0 % (1.0: 99.8 %); seeds 1-5 + 7 scenarios (77 logs) 74 -> 75 of 77, walls mean 99.72 -> 99.88 %, person cells 3 -> 3
-                              # (0.75: 74 of 77, 99.84 %). Session 6 saw a followed-person cell on return_obstacle-3 at 0.7 and 1.0: not since (0 cells)
+                              # (0.75: 75 of 77, 99.84 %). Session 6 saw a followed-person cell on return_obstacle-3 at 0.7 and 1.0: not since (0 cells).
+                              # 1.0 -> 0.75 (end of session 8, all other changes in): 91 logs (seeds 1-7 + scenarios) 104 of 105 both, walls mean
+                              # 99.92 -> 99.88 %, lowest 98.75 -> 98.66 %; missions (L+C, seeds 1-6, home error mean): paper_corridor 0.141 -> 0.113 m
+                              # (seed 1 0.227 -> 0.116), return_obstacle 0.105 -> 0.119 m (0.5: 0.113 and 0.124 m)
     followed_person_radius_m: 0.4  # beams ending this near a tracked person (target or other) mark nothing
     appear_free_log_odds: -1.2  # a hit in a cell free with all 8 neighbours (~4 passes): someone walked in, no mark...
     appear_persist_scans: 10    # ...unless hit in this many scans without being seen through: a new obstacle

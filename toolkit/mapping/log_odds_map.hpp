@@ -32,10 +32,12 @@ struct OccupancyOptions {
   int min_see_through = 3;
   // A beam does not clear the last stretch before its hit where it runs
   // within this many cells of the surface it hit (log_odds_map.cpp); 0: it
-  // clears up to the hit. A whole cell: a wall near the far edge of its
-  // cells is not cleared by the beams grazing it (half a cell kept, they
-  // crossed those cells' near half and a pose 5 mm off lost 3 % of a wall).
-  double grazing_keep_cells = 1.0;
+  // clears up to the hit. Three quarters of a cell: a wall in the upper
+  // part of its cells is not cleared by the beams grazing it (half a cell
+  // kept, they crossed those cells' near half and a pose 5 mm off lost 3 %
+  // of a wall; a whole cell kept did better on the maps and worse on the
+  // robot's way home, configs/paper.yaml).
+  double grazing_keep_cells = 0.75;
   // Beams ending within this distance of a tracked person (the followed one
   // or another; the people tracker knows where) clear up to the person and
   // mark nothing: a person who stands still until the log ends is never seen
