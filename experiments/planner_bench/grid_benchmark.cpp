@@ -198,7 +198,7 @@ std::vector<PlannerRun> run_problem(const BenchProblem& p, const BenchSettings& 
     }
     *settings = js;
   }
-  Rng rng(derive_seed(s.seed, std::hash<std::string>{}(p.map_name), std::uint64_t(p.start.x()) * 100003 + p.start.y()));
+  Rng rng(derive_seed(s.seed, name_key(p.map_name), std::uint64_t(p.start.x()) * 100003 + p.start.y()));
   bench.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& props) {
     PlannerRun r;
     const auto it = ompl_name.find(planner->getName());

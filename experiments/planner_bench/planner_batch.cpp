@@ -79,7 +79,7 @@ std::vector<std::pair<Eigen::Vector2i, Eigen::Vector2i>> problems_for(const MapE
   for (std::size_t i = 0; i < comp.size(); ++i)
     if (comp[i] == big) cells.push_back(int(i));
   if (cells.empty()) return out;
-  Rng rng(derive_seed(o.seed, std::hash<std::string>{}(m.name)));
+  Rng rng(derive_seed(o.seed, name_key(m.name)));
   std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
   const double min_sep = 0.25 * std::hypot(g.width, g.height);
   for (int tries = 0; tries < 10000 && int(out.size()) < o.per_map; ++tries) {
@@ -127,7 +127,7 @@ json run_map(const Options& o, const planning::PlanningOptions& popts, const Map
       continue;
     }
     p.optimal_length_m = a->length_cells * g.resolution_m;
-    bs.seed = derive_seed(o.seed, std::hash<std::string>{}(m.name), k);
+    bs.seed = derive_seed(o.seed, name_key(m.name), k);
     json settings;
     const std::string log =
         (fs::path(o.out) / "ompl_logs" / (m.set + "_" + m.name + "_" + std::to_string(k) + ".log")).string();
