@@ -94,9 +94,9 @@ int run(const Options& o) {
               << "wall ms, then [process CPU ms]\n\n"
               << "| map | unknowns | multigrid ms [CPU] (Newton steps, BiCGStab its) | red-black GS ms [CPU] (sweeps) | speed-up "
                  "vs GS | multigrid, buffers reused ms [CPU] | direct ms | speed-up vs direct | direct residual | max rel. diff MG vs direct (cells reachable "
-                 "in one only) | re-solve ms [CPU] (Newton steps) | re-solve vs full (cells reachable in one only) | re-solve "
+                 "in one only) | re-solve ms [CPU] (Newton steps, BiCGStab its) | re-solve, Newton first ms [CPU] (Newton steps, BiCGStab its) | re-solve vs full (cells reachable in one only) | re-solve "
                  "path vs full-solve path, cells | plain SOR: U(start), descent | Laplace path |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+              << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& name : o.names) {
     const std::string path = (fs::path(dir) / (name + ".map")).string();
     const OccupancyGrid g = io::read_movingai_map(path);
@@ -153,9 +153,19 @@ int run(const Options& o) {
           block.push_back(q);
         }
     }
+    // The same re-solve with Newton steps first (no near field, as before
+    // session 9), from a copy of the same potential, second so that any
+    // warm-page advantage is its own.
+    planning::LogPotential pot_newton_first = pot;
     const double c_rs = cpu_ms();
     const planning::SolveStats sw = planning::resolve_multigrid(m2, block, po, pot);
     const double resolve_cpu_ms = cpu_ms() - c_rs;
+    planning::PlanningOptions po_nf = po;
+    po_nf.resolve_near_field_residual = 0;
+    const double c_nf = cpu_ms();
+    const planning::SolveStats snf = planning::resolve_multigrid(m2, block, po_nf, pot_newton_first);
+    const double newton_first_cpu_ms = cpu_ms() - c_nf;
+    pot_newton_first = planning::LogPotential{};
     const planning::LogPotential full2 = planning::solve_multigrid(m2, goal, po);
     const Diff diff_resolve = max_rel_diff(pot, full2);
     // The path the robot would take: descents on the re-solved and on the
@@ -199,6 +209,11 @@ int run(const Options& o) {
                           {"resolve_ms", sw.time_ms},
                           {"resolve_cpu_ms", resolve_cpu_ms},
                           {"resolve_newton_steps", sw.iterations},
+                          {"resolve_linear_iterations", sw.linear_iterations},
+                          {"resolve_newton_first_ms", snf.time_ms},
+                          {"resolve_newton_first_cpu_ms", newton_first_cpu_ms},
+                          {"resolve_newton_first_newton_steps", snf.iterations},
+                          {"resolve_newton_first_linear_iterations", snf.linear_iterations},
                           {"resolve_residual", sw.residual},
                           {"resolve_max_rel_diff_to_full", diff_resolve.worst},
                           {"resolve_cells_reachable_in_one_only", diff_resolve.support_mismatch},
@@ -213,7 +228,8 @@ int run(const Options& o) {
               << "] (" << sr.iterations << (ref_converged ? "" : ", NOT converged") << ") | " << (ref_converged ? "" : ">= ")
               << speedup << "x | " << sb.time_ms << " [" << reused_cpu_ms << "] | " << sd.time_ms << " | " << sd.time_ms / sm.time_ms << "x | " << std::scientific
               << std::setprecision(1) << sd.residual << " | " << diff_direct.worst << " (" << diff_direct.support_mismatch << ")"
-              << std::fixed << " | " << sw.time_ms << " [" << resolve_cpu_ms << "] (" << sw.iterations << ") | "
+              << std::fixed << " | " << sw.time_ms << " [" << resolve_cpu_ms << "] (" << sw.iterations << ", " << sw.linear_iterations << ") | " << snf.time_ms << " ["
+              << newton_first_cpu_ms << "] (" << snf.iterations << ", " << snf.linear_iterations << ") | "
               << std::scientific << diff_resolve.worst << " (" << diff_resolve.support_mismatch << ") | ";
     if (start_cut_off) std::cout << "start cut off";
     else std::cout << path_gap << (paths_reach ? "" : " (a descent STALLED)");

@@ -145,7 +145,10 @@ TEST_CASE("planning options: paper.yaml's section equals the defaults; bad value
   CHECK(int(a.multigrid_method) == int(b.multigrid_method));
   CHECK(a.linear_switch_residual == b.linear_switch_residual);
   CHECK(a.linear_max_iterations == b.linear_max_iterations);
+  CHECK(a.resolve_near_field_residual == b.resolve_near_field_residual);
   test::TempDir tmp("plancfg");
+  std::ofstream(tmp.file("bad4.yaml")) << "planning:\n  resolve_near_field_residual: -0.1\n";
+  CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad4.yaml")).child("planning")), InputError);
   std::ofstream(tmp.file("bad.yaml")) << "planning:\n  solver: magic\n";
   CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad.yaml")).child("planning")), InputError);
   std::ofstream(tmp.file("bad3.yaml")) << "planning:\n  multigrid_method: guess\n";

@@ -8,6 +8,7 @@
 
 #include "planning/gradient_path.hpp"
 #include "planning/log_potential.hpp"
+#include "planning/log_potential_near_field.hpp"
 #include "planning/plain_potential.hpp"
 #include "planning/populated_buffer.hpp"
 
@@ -452,4 +453,115 @@ TEST_CASE("multigrid: a planner's later solves reuse its buffers, and a re-solve
   bool same = false;
   CHECK(rel_diff(pot, solve_direct(m2, goal), same) < 1e-5);
   CHECK(same);
+}
+
+namespace {
+// 70 x 40, walled, goal (5, 20); a wall x in [40, 49] with a tunnel 3 cells
+// wide (y 18-20) into the pocket x in [50, 68]. narrow_tunnel() blocks the
+// tunnel's outer rows: 1 wide, 10 long, so U in the pocket rises by nats
+// (phi = psi_new / psi_old is tiny there).
+FreeMask tunnel_map() {
+  FreeMask m = all_free(70, 40);
+  for (int x = 0; x < 70; ++x) block(m, x, 0), block(m, x, 39);
+  for (int y = 0; y < 40; ++y) block(m, 0, y), block(m, 69, y);
+  for (int x = 40; x < 50; ++x)
+    for (int y = 0; y < 40; ++y)
+      if (y < 18 || y > 20) block(m, x, y);
+  return m;
+}
+std::vector<Eigen::Vector2i> narrow_tunnel(FreeMask& m) {
+  std::vector<Eigen::Vector2i> added;
+  for (int x = 40; x < 50; ++x)
+    for (int y : {18, 20}) block(m, x, y), added.emplace_back(x, y);
+  return added;
+}
+}  // namespace
+
+TEST_CASE("relax_above: log-space Gauss-Seidel around new cells reaches the direct solve; loose, every residual below its tolerance") {
+  const Eigen::Vector2i goal{5, 20};
+  FreeMask m = tunnel_map();
+  const LogPotential before = solve_direct(m, goal);
+  const std::vector<Eigen::Vector2i> added = narrow_tunnel(m);
+  const LogPotential exact = solve_direct(m, goal);
+  std::vector<std::uint8_t> flags(m.free.size(), 0);
+  for (std::size_t i = 0; i < flags.size(); ++i) flags[i] = m.free[i];  // one component: every free cell
+  std::vector<int> ring(m.count_free());
+  auto fresh = [&] {
+    LogPotential p = before;
+    for (const auto& c : added) p.u[std::size_t(c.y()) * m.width + c.x()] = kInf;
+    return p;
+  };
+  // Tight: the relaxation alone is the solve (Gauss-Seidel converges), the
+  // flags are left as found.
+  LogPotential tight = fresh();
+  const RelaxStats rt = relax_above(m, added, 1e-12, 1e9, flags.data(), ring.data(), ring.size(), tight);
+  CHECK_FALSE(rt.exhausted);
+  CHECK(rt.updates > long(m.count_free()));  // the change reaches the whole map
+  bool same = false;
+  CHECK(rel_diff(tight, exact, same) < 1e-8);
+  CHECK(same);
+  for (std::size_t i = 0; i < flags.size(); ++i) REQUIRE(flags[i] == m.free[i]);
+  // Loose: the cells it never reached kept their (converged) residual, so
+  // the whole map's residual is below the loose tolerance; and it is cheap.
+  LogPotential loose = fresh();
+  CHECK(max_residual(m, loose) > 0.5);  // the new cells' neighbours are far off at first
+  const RelaxStats rl = relax_above(m, added, 0.1, 1e9, flags.data(), ring.data(), ring.size(), loose);
+  CHECK_FALSE(rl.exhausted);
+  CHECK(rl.updates < long(m.count_free()));
+  CHECK(max_residual(m, loose) <= 0.1);
+  CHECK(rl.residual <= 0.1);
+  // A budget: stops after it, flags restored.
+  LogPotential capped = fresh();
+  const RelaxStats rc = relax_above(m, added, 1e-12, 5, flags.data(), ring.data(), ring.size(), capped);
+  CHECK(rc.exhausted);
+  CHECK(rc.updates == 5);
+  for (std::size_t i = 0; i < flags.size(); ++i) REQUIRE(flags[i] == m.free[i]);
+}
+
+TEST_CASE("multigrid re-solve: a block that narrows a pocket's tunnel (U behind it up by nats) takes the near field and the linear form") {
+  const Eigen::Vector2i goal{5, 20};
+  FreeMask m = tunnel_map();
+  PlanningOptions o;
+  o.residual_tol = 1e-9;
+  LogPotential pot = solve_multigrid(m, goal, o);
+  LogPotential pot1 = solve_multigrid(m, goal, [&] { PlanningOptions t = o; t.threads = 1; return t; }());
+  REQUIRE(pot1.u == pot.u);
+  const double u_pocket_before = pot.at(60, 20);
+  FreeMask m_fb = m;
+  LogPotential pot_fb = solve_multigrid(m_fb, goal, o);
+  const std::vector<Eigen::Vector2i> added = narrow_tunnel(m);
+  narrow_tunnel(m_fb);
+  const LogPotential exact = solve_direct(m, goal);
+  REQUIRE(exact.at(60, 20) - u_pocket_before > 5);  // phi < e^-5 in the pocket: the hard case for the linear form
+  o.threads = 2;
+  const SolveStats st = resolve_multigrid(m, added, o, pot);
+  CHECK(st.solver == "multigrid_warm");
+  CHECK_FALSE(st.fell_back);
+  CHECK(st.iterations == 0);  // no Newton step: the near field, then the linear form
+  CHECK(st.linear_rounds >= 1);
+  CHECK(st.residual <= o.residual_tol);
+  CHECK(max_residual(m, pot) <= o.residual_tol);
+  bool same = false;
+  CHECK(rel_diff(pot, exact, same) < 100 * o.residual_tol);
+  CHECK(same);
+  // The same bits on one thread.
+  o.threads = 1;
+  resolve_multigrid(m, added, o, pot1);
+  CHECK(pot1.u == pot.u);
+  // Fallback: a linear form that cannot converge (one BiCGStab iteration)
+  // hands over to Newton, to the same field.
+  o.linear_max_iterations = 1;
+  const SolveStats fb = resolve_multigrid(m_fb, added, o, pot_fb);
+  CHECK(fb.iterations > 0);
+  CHECK(fb.linear_iterations >= 1);  // the near field's failed round counted too
+  CHECK(fb.residual <= o.residual_tol);
+  CHECK(rel_diff(pot_fb, exact, same) < 100 * o.residual_tol);
+  CHECK(same);
+  // And with the near field off: Newton first, the same field.
+  LogPotential pot_nf = solve_multigrid(tunnel_map(), goal, o);
+  o.linear_max_iterations = PlanningOptions{}.linear_max_iterations;
+  o.resolve_near_field_residual = 0;
+  const SolveStats nf = resolve_multigrid(m, added, o, pot_nf);
+  CHECK(nf.iterations > 0);
+  CHECK(rel_diff(pot_nf, exact, same) < 100 * o.residual_tol);
 }

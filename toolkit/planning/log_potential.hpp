@@ -102,8 +102,11 @@ void solve_potential_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
 // its previous values: cells are relaxed (log-space Gauss-Seidel) only where
 // their residual exceeds the tolerance, spreading outward from the change.
 // Falls back to a full solve when the change is not local (budget exceeded).
-// With the multigrid solver: Newton from the previous U on the kept hierarchy,
-// with no heap allocation when the hierarchy is kept (tested).
+// With the multigrid solver, on the kept hierarchy: log-space Gauss-Seidel
+// around the new cells until no residual exceeds
+// opts.resolve_near_field_residual, then the linear form over the map (Newton
+// steps first, then the linear form, if that fails), with no heap allocation
+// when the hierarchy is kept (tested).
 SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
                              const PlanningOptions& opts, LogPotential& pot);
 // The work-list re-solve (the multigrid one when opts.solver is Multigrid).

@@ -76,6 +76,7 @@
 
 #include "core/error.hpp"
 #include "planning/log_potential.hpp"
+#include "planning/log_potential_near_field.hpp"
 #include "planning/populated_buffer.hpp"
 #include "planning/simd_exp_log.hpp"
 
@@ -352,7 +353,7 @@ struct MultigridCache : SolverCache {
   Buf<double> r_, p_, v_, ph_, t_;
   // Set-up scratch, and the initial guess's work arrays (solve_multigrid).
   SetupScratch setup;
-  Buf<int> order;
+  Buf<int> order;  // also the re-solve's work list (resolve_near_field_first)
   std::vector<int> bucket_head, bucket_next, bucket_item;  // grown, or reserved generously (see solve_multigrid_into)
   // resolve_multigrid's reachability search (reach is the guess's valued flags too).
   Buf<std::uint8_t> reach;
@@ -961,11 +962,11 @@ bool linear_rounds(MultigridCache& mg, const PlanningOptions& opts, LogPotential
 }
 
 // Newton until the residual is below opts.linear_switch_residual, then the
-// linear form; Newton to the end if the linear form fails. The same for a
-// warm start: the previous solution is exact away from a new obstacle, but
-// behind it U rises by nats, too far for the linear form's per-cell test
-// (measured: straight to the linear form, random512-10-0's re-solve failed
-// its 100 iterations and fell back to Newton).
+// linear form; Newton to the end if the linear form fails. A warm start
+// tries resolve_near_field_first() before this: the previous solution is
+// exact away from a new obstacle, but behind it U rises by nats, too far for
+// the linear form's per-cell test (measured: straight to the linear form,
+// random512-10-0's re-solve failed its 100 iterations and fell back to Newton).
 void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
   st.iterations = 0;
   st.linear_iterations = 0;
@@ -981,6 +982,48 @@ void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot
     }
   }
   newton(mg, opts, pot, st);
+}
+// converge(), adding to st's counts instead of restarting them (a re-solve
+// that tried the near field first reports all its BiCGStab iterations).
+void converge_keeping_counts(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
+  const long steps = st.iterations, linear = st.linear_iterations, rounds = st.linear_rounds;
+  converge(mg, opts, pot, st);
+  st.iterations += steps;
+  st.linear_iterations += linear;
+  st.linear_rounds += rounds;
+}
+
+// The re-solve's fast path (see log_potential_near_field.cpp): the cells
+// around the new obstacle relaxed until no residual exceeds
+// opts.resolve_near_field_residual, then the linear form over the map, no
+// Newton step. Measured (bench-potential, the five default maps): 0-4 fewer
+// Newton steps' evaluates and Galerkin products for 0-3 more BiCGStab
+// iterations. False when it does not apply or fails; pot.u is then the
+// relaxed one (or a kept linear round's), as good a start for converge() as
+// the previous U: the relaxation only lowered residuals above the tolerance.
+bool resolve_near_field_first(MultigridCache& mg, const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
+                              const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
+  if (opts.multigrid_method != MultigridMethod::Linear || !(opts.resolve_near_field_residual > 0)) return false;
+  // The work list lives in the initial guess's order (dead after build(),
+  // one entry per cell of the goal's component at the cold solve).
+  if (mg.order.size() < st.unknowns + 1) return false;
+  const double t0 = thread_cpu_ms();
+  // At most about two evaluates' worth of cell updates (a wall of new
+  // cells is not a local change: Newton handles it).
+  const RelaxStats rs = relax_above(mask, newly_blocked, opts.resolve_near_field_residual, 2.0 * double(st.unknowns),
+                                    mg.reach.data(), mg.order.data(), mg.order.size(), pot);
+  if (trace_enabled())
+    std::fprintf(stderr, "multigrid: re-solve near field %ld updates%s (CPU ms %.1f)\n", rs.updates,
+                 rs.exhausted ? ", budget exhausted" : "", thread_cpu_ms() - t0);
+  if (rs.exhausted) return false;
+  double res = mg.evaluate(pot.u);
+  if (trace_enabled()) std::fprintf(stderr, "multigrid: residual after the near field %.3g\n", res);
+  if (linear_rounds(mg, opts, pot, st, res)) {
+    st.residual = res;
+    return true;
+  }
+  if (trace_enabled()) std::fprintf(stderr, "multigrid: re-solve near field first failed; Newton then the linear form\n");
+  return false;
 }
 }  // namespace
 
@@ -1140,7 +1183,7 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
   }
   st.unknowns = unknowns;
   mg->threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
-  converge(*mg, opts, pot, st);
+  if (!resolve_near_field_first(*mg, mask, newly_blocked, opts, pot, st)) converge_keeping_counts(*mg, opts, pot, st);
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return st;
 }

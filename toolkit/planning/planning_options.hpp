@@ -45,6 +45,11 @@ struct PlanningOptions {
   // Linear form: Newton steps first until the residual is below this (the
   // linear form needs U0 good to O(1) in every cell).
   double linear_switch_residual = 1e-2;
+  // Multigrid re-solve (linear form): first relax the log-space equation by
+  // Gauss-Seidel around the new obstacle wherever a cell's residual exceeds
+  // this, then solve the linear form over the map without Newton steps (see
+  // log_potential_near_field.cpp). 0 = Newton steps first, as a cold solve does.
+  double resolve_near_field_residual = 0.1;
 
   static PlanningOptions from_yaml(const ConfigReader& cfg);
 };
