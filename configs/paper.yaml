@@ -309,6 +309,7 @@ planning:
   linear_switch_residual: 1.0e-2  # multigrid linear: Newton's residual at which the linear form takes over (our choice: 1e-1 made maze512-1-0 need 28 BiCGStab its, 1e-3 only added Newton steps)
   linear_max_iterations: 100  # multigrid linear: BiCGStab iterations before the linear form gives up and Newton finishes (it needs 2-7 on the maps measured)
   resolve_near_field_residual: 0.1  # multigrid re-solve: log-space Gauss-Seidel around a new obstacle where a cell's residual exceeds this, then the linear form over the map without Newton steps (0 = Newton first, as a cold solve). Why: Newton's steps cost a Galerkin product and an evaluate each over the whole map for a change that is nats only near the obstacle; the local relaxation takes that part for ~0.1 ms. 0.01 relaxed 10k-144k cells for the same BiCGStab count; without it (straight from the previous U) the linear form failed on random512-10-0
+  resolve_linear_max_iterations: 30  # multigrid re-solve: BiCGStab iterations before the near field's linear form gives up for a full solve (it needs 3-12 where it works). Why a full solve and not Newton: where the linear form fails, the kept hierarchy no longer fits the map (rooms/16room_000, bench-planners problem 2: Newton stalled after 300-iteration steps too, 4.7 s then the direct solve)
 
 # --- control: follow and return controllers (sections 2, 5) ---
 control:

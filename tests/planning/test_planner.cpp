@@ -146,6 +146,7 @@ TEST_CASE("planning options: paper.yaml's section equals the defaults; bad value
   CHECK(a.linear_switch_residual == b.linear_switch_residual);
   CHECK(a.linear_max_iterations == b.linear_max_iterations);
   CHECK(a.resolve_near_field_residual == b.resolve_near_field_residual);
+  CHECK(a.resolve_linear_max_iterations == b.resolve_linear_max_iterations);
   test::TempDir tmp("plancfg");
   std::ofstream(tmp.file("bad4.yaml")) << "planning:\n  resolve_near_field_residual: -0.1\n";
   CHECK_THROWS_AS(PlanningOptions::from_yaml(ConfigReader::load(tmp.file("bad4.yaml")).child("planning")), InputError);

@@ -549,17 +549,18 @@ TEST_CASE("multigrid re-solve: a block that narrows a pocket's tunnel (U behind 
   resolve_multigrid(m, added, o, pot1);
   CHECK(pot1.u == pot.u);
   // Fallback: a linear form that cannot converge (one BiCGStab iteration)
-  // hands over to Newton, to the same field.
-  o.linear_max_iterations = 1;
+  // hands over to a full solve on the new map, to the same field.
+  o.resolve_linear_max_iterations = 1;
   const SolveStats fb = resolve_multigrid(m_fb, added, o, pot_fb);
-  CHECK(fb.iterations > 0);
-  CHECK(fb.linear_iterations >= 1);  // the near field's failed round counted too
+  CHECK(fb.fell_back);
+  CHECK(fb.fallback_reason.find("near field") != std::string::npos);
+  CHECK(fb.solver == "multigrid");
   CHECK(fb.residual <= o.residual_tol);
+  CHECK(max_residual(m_fb, pot_fb) <= o.residual_tol);
   CHECK(rel_diff(pot_fb, exact, same) < 100 * o.residual_tol);
   CHECK(same);
   // And with the near field off: Newton first, the same field.
   LogPotential pot_nf = solve_multigrid(tunnel_map(), goal, o);
-  o.linear_max_iterations = PlanningOptions{}.linear_max_iterations;
   o.resolve_near_field_residual = 0;
   const SolveStats nf = resolve_multigrid(m, added, o, pot_nf);
   CHECK(nf.iterations > 0);

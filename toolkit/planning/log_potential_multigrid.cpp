@@ -983,30 +983,22 @@ void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot
   }
   newton(mg, opts, pot, st);
 }
-// converge(), adding to st's counts instead of restarting them (a re-solve
-// that tried the near field first reports all its BiCGStab iterations).
-void converge_keeping_counts(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
-  const long steps = st.iterations, linear = st.linear_iterations, rounds = st.linear_rounds;
-  converge(mg, opts, pot, st);
-  st.iterations += steps;
-  st.linear_iterations += linear;
-  st.linear_rounds += rounds;
-}
-
 // The re-solve's fast path (see log_potential_near_field.cpp): the cells
 // around the new obstacle relaxed until no residual exceeds
 // opts.resolve_near_field_residual, then the linear form over the map, no
-// Newton step. Measured (bench-potential, the five default maps): 0-4 fewer
-// Newton steps' evaluates and Galerkin products for 0-3 more BiCGStab
-// iterations. False when it does not apply or fails; pot.u is then the
-// relaxed one (or a kept linear round's), as good a start for converge() as
-// the previous U: the relaxation only lowered residuals above the tolerance.
-bool resolve_near_field_first(MultigridCache& mg, const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
-                              const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
-  if (opts.multigrid_method != MultigridMethod::Linear || !(opts.resolve_near_field_residual > 0)) return false;
+// Newton step. Measured (bench-potential, the five default maps): 1-4 Newton
+// steps (each an evaluate, a Galerkin product and a BiCGStab iteration)
+// saved, for between 3 fewer and 3 more iterations in the linear form. NotTried when it does not apply (pot.u then as relaxed so far:
+// the relaxation only lowered residuals above its tolerance, as good a start
+// for converge() as the previous U); Failed when the linear form did not
+// converge in opts.resolve_linear_max_iterations.
+enum class NearField { NotTried, Done, Failed };
+NearField resolve_near_field_first(MultigridCache& mg, const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
+                                   const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
+  if (opts.multigrid_method != MultigridMethod::Linear || !(opts.resolve_near_field_residual > 0)) return NearField::NotTried;
   // The work list lives in the initial guess's order (dead after build(),
   // one entry per cell of the goal's component at the cold solve).
-  if (mg.order.size() < st.unknowns + 1) return false;
+  if (mg.order.size() < st.unknowns + 1) return NearField::NotTried;
   const double t0 = thread_cpu_ms();
   // At most about two evaluates' worth of cell updates (a wall of new
   // cells is not a local change: Newton handles it).
@@ -1015,15 +1007,27 @@ bool resolve_near_field_first(MultigridCache& mg, const FreeMask& mask, const st
   if (trace_enabled())
     std::fprintf(stderr, "multigrid: re-solve near field %ld updates%s (CPU ms %.1f)\n", rs.updates,
                  rs.exhausted ? ", budget exhausted" : "", thread_cpu_ms() - t0);
-  if (rs.exhausted) return false;
+  if (rs.exhausted) return NearField::NotTried;
   double res = mg.evaluate(pot.u);
   if (trace_enabled()) std::fprintf(stderr, "multigrid: residual after the near field %.3g\n", res);
-  if (linear_rounds(mg, opts, pot, st, res)) {
+  PlanningOptions capped = opts;
+  capped.linear_max_iterations = opts.resolve_linear_max_iterations;
+  // A first round only to the cold solve's switch residual, re-linearised
+  // from there to the end: the change is nats over a room behind a door
+  // (phi ~ 0.1), and one round from there spent its iterations on it at the
+  // per-cell test's full accuracy. Measured (BiCGStab its, one round -> two):
+  // bench-potential rooms 12 -> 12, maze 3 -> 4, random512-10-0 11 -> 11,
+  // brc100d 10 -> 7, Berlin 10 -> 11; bench-planners' re-plans on
+  // random512-10-0 10, 10, 19, 15, 19 -> 8, 10, 11, 9, 10 (Newton first:
+  // 10-11 and 4-5 more evaluates), on 16room_000 11, 8, 12, 10 -> 7, 8, 10, 9.
+  PlanningOptions first = capped;
+  first.residual_tol = std::max(opts.residual_tol, opts.linear_switch_residual);
+  if (linear_rounds(mg, first, pot, st, res) && linear_rounds(mg, capped, pot, st, res)) {
     st.residual = res;
-    return true;
+    return NearField::Done;
   }
-  if (trace_enabled()) std::fprintf(stderr, "multigrid: re-solve near field first failed; Newton then the linear form\n");
-  return false;
+  if (trace_enabled()) std::fprintf(stderr, "multigrid: re-solve near field first failed\n");
+  return NearField::Failed;
 }
 }  // namespace
 
@@ -1183,7 +1187,26 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
   }
   st.unknowns = unknowns;
   mg->threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
-  if (!resolve_near_field_first(*mg, mask, newly_blocked, opts, pot, st)) converge_keeping_counts(*mg, opts, pot, st);
+  st.iterations = st.linear_iterations = st.linear_rounds = 0;
+  const NearField nf = resolve_near_field_first(*mg, mask, newly_blocked, opts, pot, st);
+  if (nf == NearField::NotTried) converge(*mg, opts, pot, st);
+  if (nf == NearField::Failed) {
+    // The kept hierarchy's aggregates were made for the old map: where the
+    // new cells cut one in two, or nearly seal a room, its coarse levels
+    // couple what the map no longer does, and the linear solves stall.
+    // Measured on rooms/16room_000 (bench-planners, problem 2): the linear
+    // form failed its 100 iterations, and Newton (the path before the near
+    // field, too) stalled after 300-iteration steps and fell back to the
+    // direct solve, 4.7 s; a full multigrid solve builds the hierarchy for
+    // the new map.
+    const long wasted = st.linear_iterations;
+    mg.reset();  // pot's cache is then used by none but pot: the full solve reuses its buffers
+    solve_multigrid_into(mask, pot.goal, opts, pot, &st);
+    st.linear_iterations += wasted;
+    st.fell_back = true;
+    st.fallback_reason = "re-solve: the linear form after the near field did not converge in " +
+                         std::to_string(opts.resolve_linear_max_iterations) + " BiCGStab iterations; full solve";
+  }
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return st;
 }

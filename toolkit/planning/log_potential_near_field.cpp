@@ -19,8 +19,9 @@
 //
 // What it does not buy: the change is not small away from the obstacle
 // (rooms/8room_000: U rises by up to 2.4 nats over 37k cells behind a door),
-// so the linear form still needs 10-12 global BiCGStab iterations, against
-// 4 Newton steps + 5-6 after them on the old path.
+// so the linear form still needs 4-12 global BiCGStab iterations (two
+// rounds, see resolve_near_field_first), against 1-4 Newton steps and 4-6
+// iterations after them when Newton goes first.
 #include "planning/log_potential_near_field.hpp"
 
 #include <algorithm>

@@ -6,7 +6,8 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   cfg.allow_only({"robot_radius_m", "unknown_is_obstacle", "solver", "residual_tol", "max_sweeps",
                   "sor_omega", "threads", "step_cells", "resolve_budget_per_cell",
                   "newton_max_steps", "newton_linear_rel", "newton_linear_iterations", "multigrid_method", "linear_max_iterations",
-                  "linear_switch_residual", "resolve_near_field_residual"});
+                  "linear_switch_residual", "resolve_near_field_residual",
+                  "resolve_linear_max_iterations"});
   PlanningOptions o;
   cfg.get("robot_radius_m", o.robot_radius_m);
   cfg.get("unknown_is_obstacle", o.unknown_is_obstacle);
@@ -31,6 +32,7 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   cfg.get("linear_max_iterations", o.linear_max_iterations);
   cfg.get("linear_switch_residual", o.linear_switch_residual);
   cfg.get("resolve_near_field_residual", o.resolve_near_field_residual);
+  cfg.get("resolve_linear_max_iterations", o.resolve_linear_max_iterations);
   if (!(o.robot_radius_m >= 0)) cfg.fail("robot_radius_m", "must be >= 0");
   if (!(o.residual_tol > 0 && o.residual_tol < 1)) cfg.fail("residual_tol", "must be in (0, 1)");
   if (o.max_sweeps < 1) cfg.fail("max_sweeps", "must be >= 1");
@@ -42,6 +44,7 @@ PlanningOptions PlanningOptions::from_yaml(const ConfigReader& cfg) {
   if (!(o.linear_switch_residual > 0)) cfg.fail("linear_switch_residual", "must be > 0");
   if (o.linear_max_iterations < 1) cfg.fail("linear_max_iterations", "must be >= 1");
   if (!(o.resolve_near_field_residual >= 0)) cfg.fail("resolve_near_field_residual", "must be >= 0 (0: no near field)");
+  if (o.resolve_linear_max_iterations < 1) cfg.fail("resolve_linear_max_iterations", "must be >= 1");
   if (o.newton_linear_iterations < 1) cfg.fail("newton_linear_iterations", "must be >= 1");
   return o;
 }

@@ -50,6 +50,9 @@ struct PlanningOptions {
   // this, then solve the linear form over the map without Newton steps (see
   // log_potential_near_field.cpp). 0 = Newton steps first, as a cold solve does.
   double resolve_near_field_residual = 0.1;
+  // ... whose linear form gives up after this many BiCGStab iterations (it
+  // needs 3-12 where it works) for a full solve (see resolve_multigrid).
+  int resolve_linear_max_iterations = 30;
 
   static PlanningOptions from_yaml(const ConfigReader& cfg);
 };
