@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
@@ -80,6 +81,21 @@ double path_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Ei
   return std::max(one_way(a, b), one_way(b, a));
 }
 
+// The multigrid solve's phases (SolveStats), as JSON fields prefixed `key`_
+// and as one Markdown cell: guess / hierarchy / Newton (steps) / linear (its) / rest.
+nlohmann::json phases_json(const planning::SolveStats& s) {
+  return {{"guess_ms", s.guess_ms},   {"setup_ms", s.setup_ms},   {"newton_ms", s.newton_ms},
+          {"linear_ms", s.linear_ms}, {"newton_steps", s.iterations}, {"linear_rounds", s.linear_rounds},
+          {"bicgstab_iterations", s.linear_iterations}};
+}
+std::string phases_cell(const planning::SolveStats& s) {
+  const double rest = s.time_ms - s.guess_ms - s.setup_ms - s.newton_ms - s.linear_ms;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.1f / %.1f / %.1f (%ld) / %.1f (%ld) / %.1f", s.guess_ms, s.setup_ms, s.newton_ms,
+                s.iterations, s.linear_ms, s.linear_iterations, rest);
+  return buf;
+}
+
 int run(const Options& o) {
   // Without --maps the shared data's MovingAI folder is the default; name the
   // folder looked for, so a machine without ../shared/data says what is missing.
@@ -87,6 +103,7 @@ int run(const Options& o) {
   if (!fs::is_directory(dir))
     throw InputError(dir, "--maps", "MovingAI folder not found (needs ../shared/data/grid/movingai, or pass --maps DIR)");
   nlohmann::json rows = nlohmann::json::array();
+  std::string phase_table;  // printed after the main table
   if (!o.json)
     std::cout << "residual tolerance " << o.tol << "; red-black GS with " << o.threads << " threads, capped at "
               << o.ref_max_sweeps << " sweeps (a capped run prints >= before its speed-up); multigrid with " << o.threads
@@ -205,8 +222,10 @@ int run(const Options& o) {
                           {"resolve_paths_reached", paths_reach},
                           {"resolve_start_cut_off", start_cut_off},
                           {"resolve_path_vs_full_cells", path_gap},
-                          {"laplace_reached", d.status == planning::DescentStatus::Reached}};
+                          {"laplace_reached", d.status == planning::DescentStatus::Reached},
+                          {"phases", {{"cold", phases_json(sm)}, {"reused", phases_json(sb)}, {"resolve", phases_json(sw)}}}};
     rows.push_back(row);
+    phase_table += "| " + name + " | " + phases_cell(sm) + " | " + phases_cell(sb) + " | " + phases_cell(sw) + " |\n";
     if (o.json) continue;
     std::cout << "| " << name << " | " << sm.unknowns << " | " << std::fixed << std::setprecision(1) << sm.time_ms << " ["
               << mg_cpu_ms << "] (" << sm.iterations << ", " << sm.linear_iterations << ") | " << sr.time_ms << " [" << ref_cpu_ms
@@ -222,6 +241,11 @@ int run(const Options& o) {
               << (d.status == planning::DescentStatus::Reached ? "reached" : "STALLED") << " |\n";
   }
   if (o.json) std::cout << nlohmann::json{{"tolerance", o.tol}, {"threads", o.threads}, {"rows", rows}}.dump(2) << "\n";
+  else
+    std::cout << "\nWhere the multigrid time went, wall ms: guess / hierarchy set-up / Newton steps (steps) / linear "
+                 "form (BiCGStab its, Newton's included) / the rest (a re-solve's reachability search, copies)\n\n"
+                 "| map | cold | buffers reused | re-solve |\n|---|---|---|---|\n"
+              << phase_table;
   return 0;
 }
 

@@ -335,6 +335,22 @@ TEST_CASE("multigrid warm re-solve after new obstacles equals a full solve, incl
   CHECK_FALSE(st.fell_back);
   CHECK(st.residual <= 1e-10);
   check_equal_full();
+  // The phase times: a re-solve keeps the guess and the hierarchy (none
+  // counted), its iterations took time, and the phases fit in the whole.
+  CHECK(st.guess_ms == 0);
+  CHECK(st.setup_ms == 0);
+  CHECK(st.linear_iterations > 0);
+  CHECK(st.newton_ms + st.linear_ms > 0);
+  CHECK(st.newton_ms + st.linear_ms <= st.time_ms);
+  {
+    SolveStats cold;
+    solve_multigrid(m, {5, 5}, o, &cold);
+    CHECK(cold.guess_ms > 0);
+    CHECK(cold.setup_ms > 0);
+    CHECK(cold.linear_rounds > 0);  // the default linear form finished it
+    CHECK(cold.linear_ms > 0);
+    CHECK(cold.guess_ms + cold.setup_ms + cold.newton_ms + cold.linear_ms <= cold.time_ms);
+  }
   added.clear();
   for (int y = 35; y < 49; ++y) {  // close the gap: the right half is cut off
     if (m.is_free(30, y)) added.emplace_back(30, y);

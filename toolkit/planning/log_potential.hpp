@@ -60,6 +60,11 @@ struct SolveStats {
   long linear_rounds = 0;      // multigrid: solves of the linear form that were kept (0: Newton alone)
   std::size_t unknowns = 0;  // free cells connected to the goal, goal excluded
   double time_ms = 0;
+  // Multigrid only: where time_ms went (wall ms). The initial guess and the
+  // hierarchy's set-up (0 in a re-solve, which keeps both), the Newton steps
+  // and the linear form's rounds (each with its evaluations and Galerkin
+  // products). What a benchmark needs to say which part a faster solve must cut.
+  double guess_ms = 0, setup_ms = 0, newton_ms = 0, linear_ms = 0;
   bool fell_back = false;    // warm re-solve gave up and did a full solve, or the multigrid solve failed (below)
   std::string fallback_reason;  // why the multigrid solver's answer was not used ("" when it was)
 };

@@ -838,8 +838,22 @@ std::shared_ptr<MultigridCache> take_cache() {
   });
 }
 
+// Adds the wall time of its scope to `ms` (SolveStats' phase times).
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& ms) : ms_(ms), t0_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() { ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count(); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& ms_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 // Newton iterations from pot.u until max |F| <= tol.
 void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
+  const PhaseTimer timer(st.newton_ms);
   long linear = 0;
   int steps = 0;
   double res = mg.evaluate(pot.u);
@@ -923,6 +937,7 @@ void newton(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, 
 // Returns false (pot.u as it was) when a round does not converge in
 // opts.linear_max_iterations, so that the caller can fall back to Newton.
 bool linear_rounds(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot, SolveStats& st, double& res) {
+  const PhaseTimer timer(st.linear_ms);
   constexpr int kMaxRounds = 3;  // one does it on every map measured; more means U0 was not good enough
   Buf<double>& saved = mg.v_;  // dead between two linear solves
   int rounds = 0;
@@ -970,6 +985,7 @@ void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot
   st.iterations = 0;
   st.linear_iterations = 0;
   st.linear_rounds = 0;
+  st.newton_ms = st.linear_ms = 0;
   if (opts.multigrid_method == MultigridMethod::Linear) {
     PlanningOptions until = opts;
     until.residual_tol = std::max(opts.residual_tol, opts.linear_switch_residual);
@@ -1082,11 +1098,12 @@ void solve_multigrid_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
   const double t_guess = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   mg->threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
   mg->build(mask, gi, order);
-  if (trace_enabled())
-    std::fprintf(stderr, "multigrid: guess %.1f ms, hierarchy %.1f ms, %zu levels\n", t_guess,
-                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() - t_guess,
-                 mg->levels.size());
   SolveStats st;
+  st.guess_ms = t_guess;
+  st.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() - t_guess;
+  if (trace_enabled())
+    std::fprintf(stderr, "multigrid: guess %.1f ms, hierarchy %.1f ms, %zu levels\n", st.guess_ms, st.setup_ms,
+                 mg->levels.size());
   st.solver = "multigrid";
   st.unknowns = mg->cell_of.size();
   converge(*mg, opts, pot, st);
