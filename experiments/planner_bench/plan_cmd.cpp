@@ -77,8 +77,10 @@ int run(const Options& o) {
   auto from_user = [&](double x, double y, const char* what) -> Eigen::Vector2d {
     if (!std::isfinite(x) || !std::isfinite(y)) throw InputError("", what, "not a finite point");
     if (!movingai) return {x, y};
-    const Eigen::Vector2i c = io::movingai_cell(int(std::floor(x)), int(std::floor(y)), g.height);
-    return g.origin_m + (c.cast<double>() + Eigen::Vector2d(0.5, 0.5)) * g.resolution_m;
+    // A cell's centre, in double: a coordinate far off the map stays far off
+    // (the planner says so) instead of overflowing an int.
+    const double cx = std::floor(x) + 0.5, cy = (g.height - 1) - std::floor(y) + 0.5;  // MovingAI's y runs down
+    return g.origin_m + Eigen::Vector2d(cx, cy) * g.resolution_m;
   };
   Eigen::Vector2d start_m, goal_m;
   double optimal = -1;
@@ -127,13 +129,13 @@ int run(const Options& o) {
     const double r_cells = movingai ? o.obstacle[2] : o.obstacle[2] / g.resolution_m;
     const Eigen::Vector2d cc = (c_m - g.origin_m) / g.resolution_m;
     std::vector<Eigen::Vector2i> cells;
-    const int rr = int(std::ceil(r_cells)) + 1;
-    for (int dy = -rr; dy <= rr; ++dy)
-      for (int dx = -rr; dx <= rr; ++dx) {
-        const Eigen::Vector2i q(int(std::floor(cc.x())) + dx, int(std::floor(cc.y())) + dy);
-        if ((q.cast<double>() + Eigen::Vector2d(0.5, 0.5) - cc).norm() <= r_cells + 1e-9 && g.in_bounds(q.x(), q.y()))
-          cells.push_back(q);
-      }
+    // Only the disc's cells on the map are visited: a radius of 1e9 covers
+    // the map, it does not loop over 10^18 cells.
+    const int x0 = std::max(0, floor_to_cell(cc.x() - r_cells)), x1 = std::min(g.width - 1, floor_to_cell(cc.x() + r_cells));
+    const int y0 = std::max(0, floor_to_cell(cc.y() - r_cells)), y1 = std::min(g.height - 1, floor_to_cell(cc.y() + r_cells));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if ((Eigen::Vector2d(x + 0.5, y + 0.5) - cc).norm() <= r_cells + 1e-9) cells.emplace_back(x, y);
     r2 = planner.add_obstacles_and_replan(cells, start_m);
     out["obstacle"] = {{"centre_m", {c_m.x(), c_m.y()}}, {"cells", cells.size()}};
     out["replan"] = result_json(*r2);

@@ -71,6 +71,14 @@ TEST_CASE("OccupancyGrid cell lookup") {
   g.at(3, 2) = Cell::Occupied;
   CHECK(g.count(Cell::Occupied) == 1);
   CHECK(g.cell_center(3, 2).x() == doctest::Approx(-0.15));
+  // Points far off the grid (beyond int's range) and NaN land off it, never on it.
+  CHECK(g.cell_of({-0.55, 0.05}) == Eigen::Vector2i(-1, 0));
+  CHECK_FALSE(g.in_bounds(g.cell_of({1e300, 0.05}).x(), 0));
+  CHECK_FALSE(g.in_bounds(g.cell_of({-1e300, 0.05}).x(), 0));
+  CHECK_FALSE(g.in_bounds(0, g.cell_of({0.0, std::nan("")}).y()));
+  CHECK(floor_to_cell(-0.5) == -1);
+  CHECK(floor_to_cell(2.999) == 2);
+  CHECK(floor_to_cell(1e300) > 1000000);
 }
 
 TEST_CASE("ConfigReader merges a base file and names bad keys") {

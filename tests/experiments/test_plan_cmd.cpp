@@ -78,6 +78,22 @@ TEST_CASE("plan: a MovingAI map with a wall and a gap, from a scenario line, the
                            tmp.file("bad.txt")) == 1);
   CHECK(nlohmann::json::parse(slurp(tmp.file("bad.txt")))["plan"]["status"] == "start_invalid");
   CHECK(test::run_tagalong("plan " + tmp.file("wall.map") + " --index 5 --out " + out) == 2);
+  // A goal far beyond int's range is off the map (it overflowed an int cast
+  // before, the JSON said -2147483647.5), and its coordinates are the user's.
+  CHECK(test::run_tagalong("plan " + tmp.file("wall.map") + " --start 3 10 --goal 1e300 10 --json --out " + out,
+                           tmp.file("far.txt")) == 1);
+  const auto far = nlohmann::json::parse(slurp(tmp.file("far.txt")));
+  CHECK(far["plan"]["status"] == "goal_invalid");
+  CHECK(far["goal_m"][0].get<double>() > 1e299);
+  // A new obstacle whose radius covers the map: the re-plan ends at once
+  // (it looped over (2e9)^2 cells before) with the goal (checked first) and
+  // the start blocked, and every map cell is in the obstacle.
+  CHECK(test::run_tagalong("plan " + tmp.file("wall.map") + " --index 0 --obstacle 15 4 1e9 --json --out " + out,
+                           tmp.file("huge.txt")) == 1);
+  const auto huge = nlohmann::json::parse(slurp(tmp.file("huge.txt")));
+  CHECK(huge["plan"]["status"] == "ok");
+  CHECK(huge["replan"]["status"] == "goal_invalid");
+  CHECK(huge["obstacle"]["cells"] == 30 * 20);
 }
 
 TEST_CASE("plan: a map_server map in metres with the robot radius") {

@@ -117,6 +117,10 @@ TEST_CASE("bad input: start or goal blocked or off the map, no path, empty map, 
   CHECK(planner.plan(c(5, 5), c(80, 5)).status == PlanStatus::GoalInvalid);
   CHECK(planner.plan(c(-3, 5), c(35, 35)).status == PlanStatus::StartInvalid);
   CHECK(planner.plan({NAN, 1}, c(35, 35)).status == PlanStatus::StartInvalid);
+  // Beyond int's range: off the map, not an overflowed cast.
+  CHECK(planner.plan(c(5, 5), {1e300, 1.0}).status == PlanStatus::GoalInvalid);
+  CHECK(planner.plan({-1e300, 1.0}, c(35, 35)).status == PlanStatus::StartInvalid);
+  CHECK(planner.plan({1.0, 3e9}, c(35, 35)).status == PlanStatus::StartInvalid);
   OccupancyGrid split = four_rooms();
   split.at(20, 10) = split.at(20, 30) = split.at(10, 20) = Cell::Occupied;
   LaplacePlanner p2(split, o);

@@ -7,7 +7,7 @@ namespace tagalong {
 
 Eigen::Vector2i OccupancyGrid::cell_of(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d q = (p - origin_m) / resolution_m;
-  return {int(std::floor(q.x())), int(std::floor(q.y()))};
+  return {floor_to_cell(q.x()), floor_to_cell(q.y())};
 }
 
 std::size_t OccupancyGrid::count(Cell c) const {

@@ -3,11 +3,22 @@
 // Cell (ix, iy) covers [origin + ix*res, origin + (ix+1)*res) in x and the same
 // in y; iy = 0 is the bottom row (smallest y), as in ROS map_server. Pictures
 // are written with y up, so row 0 of an image is iy = height-1.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 #include <Eigen/Core>
 
 namespace tagalong {
+
+// floor(q) as a cell index. A coordinate beyond int's range (a user's 1e300,
+// a NaN) saturates to an index off every grid instead of the undefined
+// behaviour of the plain cast, so "off the map" is what the caller sees.
+inline int floor_to_cell(double q) {
+  constexpr double kFar = 1 << 30;  // larger than any grid's side (maps are limited far below)
+  if (!(q >= -1.0)) return -1;       // also NaN
+  if (q >= kFar) return int(kFar);
+  return int(std::floor(q));
+}
 
 enum class Cell : std::uint8_t { Free = 0, Occupied = 1, Unknown = 2 };
 

@@ -38,7 +38,7 @@ LogOddsMap LogOddsMap::for_trajectory(const std::vector<Pose2>& poses, const Occ
 
 Eigen::Vector2i LogOddsMap::cell_of(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d q = (p - origin_m_) / opt_.resolution_m;
-  return {int(std::floor(q.x())), int(std::floor(q.y()))};
+  return {floor_to_cell(q.x()), floor_to_cell(q.y())};
 }
 
 // Walks the cells the segment from->to crosses (Amanatides & Woo) and clears

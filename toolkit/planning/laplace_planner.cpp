@@ -37,7 +37,7 @@ PlanResult LaplacePlanner::plan(const Eigen::Vector2d& start_m, const Eigen::Vec
     return r;
   }
   const Eigen::Vector2d gc = to_cells(goal_m);
-  const Eigen::Vector2i goal(int(std::floor(gc.x())), int(std::floor(gc.y())));
+  const Eigen::Vector2i goal(floor_to_cell(gc.x()), floor_to_cell(gc.y()));
   if (!mask_.is_free(goal.x(), goal.y())) {
     r.status = PlanStatus::GoalInvalid;
     r.message = mask_.in_bounds(goal.x(), goal.y()) ? "the goal is inside an obstacle (inflated by the robot radius)"
@@ -102,7 +102,7 @@ PlanResult LaplacePlanner::descend_from(const Eigen::Vector2d& start_m, SolveSta
   PlanResult r;
   r.solve = solve;
   const Eigen::Vector2d sc = to_cells(start_m);
-  const int sx = int(std::floor(sc.x())), sy = int(std::floor(sc.y()));
+  const int sx = floor_to_cell(sc.x()), sy = floor_to_cell(sc.y());
   if (!mask_.is_free(sx, sy)) {
     r.status = PlanStatus::StartInvalid;
     r.message = mask_.in_bounds(sx, sy) ? "the start is inside an obstacle (inflated by the robot radius)"
