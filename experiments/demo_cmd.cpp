@@ -69,7 +69,7 @@ CommandRegistrar reg{"demo", "Run the whole pipeline on the embedded default and
                        auto o = std::make_shared<DemoOptions>();
                        sub.add_option("--out", o->out, "Output folder")->capture_default_str();
                        sub.add_option("--data", o->data, "Shared data folder (default: ../shared/data if present)");
-                       sub.add_option("--threads", o->threads, "Worker threads (default: all cores)");
+                       sub.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
                        sub.add_option("--seed", o->seed, "Seed for every random choice")->capture_default_str();
                        sub.add_flag("--quick", o->quick, "Smaller sizes (used by the end-to-end test)");
                        sub.add_option("--only", o->only, "Run only these stages");

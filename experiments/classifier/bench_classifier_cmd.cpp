@@ -284,7 +284,7 @@ CommandRegistrar reg{"bench-classifier", "Print the classifier figures beside th
                        auto o = std::make_shared<BenchOptions>();
                        sub.add_option("--daimler", o->daimler, "Daimler folder (default: ../shared/data/daimler, else synthetic)");
                        sub.add_option("--frames", o->frames, "Full frames for the scoring speed (default: ../shared/data/daimler-frames)");
-                       sub.add_option("--threads", o->threads, "Threads for training (scoring is timed on one)")->capture_default_str();
+                       sub.add_option("--threads", o->threads, "Threads for training (scoring is timed on one)")->check(CLI::NonNegativeNumber)->capture_default_str();
                        sub.add_option("--weak", o->weak, "Weak learners (default: config, 500)");
                        sub.add_option("--cv-boost-weak", o->cv_boost_weak, "Stumps for cv::ml::Boost (time per stump is what is compared)")
                            ->capture_default_str();

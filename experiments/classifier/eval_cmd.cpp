@@ -52,7 +52,7 @@ CommandRegistrar reg{"eval", "Evaluate a classifier model on Daimler test sets",
                                       "Daimler folder (default: ../shared/data/daimler, else the embedded synthetic set)");
                        sub.add_option("--sets", o->sets, "Test sets, comma-separated (pooled)")->capture_default_str();
                        sub.add_option("--roc", o->roc, "Prefix of the ROC CSV and PNG (default: beside the model)");
-                       sub.add_option("--threads", o->threads, "Worker threads (default: all cores)");
+                       sub.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
                        sub.add_option("--seed", o->seed, "Seed of the embedded synthetic set")->capture_default_str();
                        sub.add_flag("--json", o->json, "Print one JSON object: accuracy, eer, auc, dr_at_fpr_0.01, dr_at_fpr_0.05, n");
                        return [o] { return run_eval(*o); };

@@ -101,7 +101,7 @@ CommandRegistrar reg{
       sub.add_option("--weak", o->weak, "Number of weak learners (default: config boost.weak = 500)");
       sub.add_option("--bins", o->bins, "Bins per weak learner (default: config boost.bins = 16)");
       sub.add_option("--out", o->out, "Model file (HDF5)")->capture_default_str();
-      sub.add_option("--threads", o->threads, "Worker threads (default: all cores)");
+      sub.add_option("--threads", o->threads, "Worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
       sub.add_option("--seed", o->seed, "Seed of the embedded synthetic set (training itself has no randomness)")
           ->capture_default_str();
       sub.add_option("--config", o->config, "YAML config with sections hog, boost and jitter (default: paper values)");

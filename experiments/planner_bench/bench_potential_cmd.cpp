@@ -102,6 +102,10 @@ int run(const Options& o) {
   const std::string dir = o.maps.empty() ? (fs::path(default_data_dir()) / "grid" / "movingai").string() : o.maps;
   if (!fs::is_directory(dir))
     throw InputError(dir, "--maps", "MovingAI folder not found (needs ../shared/data/grid/movingai, or pass --maps DIR)");
+  // A NaN tolerance would stop every solver at once with whatever it had.
+  if (!(o.tol > 0 && o.tol < 1)) throw InputError("", "--tol", "must be in (0, 1)");
+  if (o.threads < 1) throw InputError("", "--threads", "must be >= 1");
+  if (o.ref_max_sweeps < 1) throw InputError("", "--ref-max-sweeps", "must be >= 1");
   nlohmann::json rows = nlohmann::json::array();
   std::string phase_table;  // printed after the main table
   if (!o.json)

@@ -85,8 +85,8 @@ CommandRegistrar reg{"simulate", "Simulate a scenario (or a suite of varied scen
                        sub.add_option("scenario", o->scenario, "Scenario YAML (configs/scenarios/*.yaml)");
                        sub.add_option("--suite", o->suite, "Suite YAML: draw --count varied logs");
                        sub.add_option("--out", o->out, "Output log (.h5), or folder with --suite")->required();
-                       sub.add_option("--count", o->count, "Number of logs with --suite")->capture_default_str();
-                       sub.add_option("--threads", o->threads, "Worker threads with --suite (default: all cores)");
+                       sub.add_option("--count", o->count, "Number of logs with --suite")->check(CLI::PositiveNumber)->capture_default_str();
+                       sub.add_option("--threads", o->threads, "Worker threads with --suite (default: all cores)")->check(CLI::NonNegativeNumber);
                        sub.add_option("--data", o->data, "Shared data folder (trajectories, INRIA crops)");
                        sub.add_option_function<std::uint64_t>(
                            "--seed", [o](const std::uint64_t& s) { o->seed = s, o->seed_given = true; },

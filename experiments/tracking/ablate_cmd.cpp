@@ -47,7 +47,7 @@ CommandRegistrar reg{"ablate", "Run every cue subset over every log and merge th
                        sub.add_option("--out", c->out, "Output folder (results/ holds one file per log and subset)")
                            ->capture_default_str();
                        sub.add_option("--model", c->model, "Boosted HOG classifier; without it subsets with H fail");
-                       sub.add_option("--threads", c->threads, "Worker threads over (log, subset) pairs (default: all cores)");
+                       sub.add_option("--threads", c->threads, "Worker threads over (log, subset) pairs (default: all cores)")->check(CLI::NonNegativeNumber);
                        sub.add_flag("--json", c->json, "Print the merged table as JSON");
                        sub.add_option("--stop-after", c->stop_after, "Testing: exit abruptly after N pairs, as a kill would")
                            ->group("");

@@ -244,9 +244,9 @@ CommandRegistrar reg{"bench-tracker", "Tracker figures beside their baselines: f
                        sub.add_option("--model", c->model, "Boosted HOG classifier (without it: no H cue)");
                        sub.add_option("--suite", c->suite, "Folder of simulated logs for (2)-(3) (default: synthetic logs made here)");
                        sub.add_option("--out", c->out, "Working folder")->capture_default_str();
-                       sub.add_option("--frames", c->frames, "Frames timed in (1)")->capture_default_str();
-                       sub.add_option("--logs", c->logs, "Synthetic logs for (2)-(3)")->capture_default_str();
-                       sub.add_option("--scans", c->scans, "Scans per synthetic log")->capture_default_str();
+                       sub.add_option("--frames", c->frames, "Frames timed in (1)")->check(CLI::PositiveNumber)->capture_default_str();
+                       sub.add_option("--logs", c->logs, "Synthetic logs for (2)-(3)")->check(CLI::PositiveNumber)->capture_default_str();
+                       sub.add_option("--scans", c->scans, "Scans per synthetic log")->check(CLI::PositiveNumber)->capture_default_str();
                        sub.add_option("--repeats", c->repeats, "Timed ablation runs per thread count in (2), alternating")
                            ->capture_default_str()
                            ->check(CLI::Range(1, 20));

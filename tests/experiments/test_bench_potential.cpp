@@ -84,4 +84,11 @@ TEST_CASE("bench-potential: a missing folder or map is named, exit 2") {
   CHECK(test::run_tagalong("bench-potential --maps " + tmp.file("maps") + " --map made/absent --json", tmp.file("o.txt"),
                            tmp.file("e.txt")) == 2);
   CHECK(test::read_text(tmp.file("e.txt")).find("absent.map") != std::string::npos);
+  // Values that would make the figures meaningless: a NaN or non-positive tolerance, no threads, no sweeps.
+  for (const std::string bad : {"--tol nan", "--tol 0", "--tol 2", "--threads 0", "--ref-max-sweeps 0"}) {
+    CAPTURE(bad);
+    CHECK(test::run_tagalong("bench-potential --maps " + tmp.file("maps") + " --map made/rooms " + bad, tmp.file("o.txt"),
+                             tmp.file("e.txt")) == 2);
+    CHECK(test::read_text(tmp.file("e.txt")).find(bad.substr(0, bad.find(' '))) != std::string::npos);
+  }
 }
