@@ -263,7 +263,7 @@ int run(const Options& o) {
   if (o.json) std::cout << nlohmann::json{{"tolerance", o.tol}, {"threads", o.threads}, {"rows", rows}}.dump(2) << "\n";
   else
     std::cout << "\nWhere the multigrid time went, wall ms: guess / hierarchy set-up / Newton steps (steps) / linear "
-                 "form (BiCGStab its, Newton's included) / the rest (a re-solve's reachability search, copies)\n\n"
+                 "form (BiCGStab its, Newton's included) / the rest (a re-solve's reachability search, its near-field relaxation and the evaluate after it; copies)\n\n"
                  "| map | cold | buffers reused | re-solve |\n|---|---|---|---|\n"
               << phase_table;
   return 0;
