@@ -340,7 +340,7 @@ mission:
   localize_heading_drift_degps: 0.17  # our choice: 0.003 rad/s, above the simulator's 0.002
   localize_match_covariance_scale: 1.0  # PLICP's covariance as it comes (right shape, uncalibrated scale)
   localize_gate_chi2: 11.34         # a match farther than this (Mahalanobis^2, 3 dof, 99 %) from the prediction is refused
-  footprint_radius_m: 0.25          # our choice: the Pioneer 3's half-width; the robot's footprint on the way out is free
+  footprint_radius_m: 0.25          # our choice: the Pioneer 3's half-width; the robot's footprint on the way out is free (0 to 5 m)
 
 # --- node: the robot's ROS1 node (toolkit/robot/ros_node; tagalong_node) ---
 node:

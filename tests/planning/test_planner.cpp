@@ -79,6 +79,40 @@ TEST_CASE("Laplace planner on four rooms: reaches the goal, stays clear, never e
   }
 }
 
+TEST_CASE("inflation blocks exactly the cells within the radius of a blocked centre, for any radius") {
+  // Against the definition, cell by cell: a 37 x 23 map with 3 % random
+  // obstacles and unknown cells, radii on and off integer distances (5 and
+  // sqrt 13 fall exactly on cell centres), one beyond the map, and NaN.
+  OccupancyGrid g(37, 23, 0.05, Cell::Free);
+  std::mt19937 rng(5);
+  for (auto& cell : g.cells) {
+    const unsigned v = rng() % 100;
+    cell = v < 3 ? Cell::Occupied : v < 4 ? Cell::Unknown : Cell::Free;
+  }
+  for (const bool unknown_blocks : {true, false})
+    for (const double r : {0.0, 0.7, 1.0, 1.5, 2.2, std::sqrt(13.0), 5.0, 5.0 - 1e-12, 7.3, 1e9}) {
+      CAPTURE(r);
+      CAPTURE(unknown_blocks);
+      const FreeMask m = inflate(g, r, unknown_blocks);
+      int wrong = 0;
+      for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+          bool near = false;
+          for (int v = 0; v < g.height && !near; ++v)
+            for (int u = 0; u < g.width && !near; ++u) {
+              const Cell cu = g.at(u, v);
+              const bool blocked = cu == Cell::Occupied || (unknown_blocks && cu == Cell::Unknown);
+              near = blocked && double((u - x) * (u - x) + (v - y) * (v - y)) <= r * r + 1e-9;
+            }
+          wrong += m.is_free(x, y) == near;
+        }
+      CHECK(wrong == 0);
+    }
+  // A radius beyond the map blocks it all (and takes no time: the disc of 2e10 cells is never built).
+  CHECK(inflate(g, 1e9).count_free() == 0);
+  CHECK(inflate(g, std::nan("")).count_free() == inflate(g, 0.0).count_free());
+}
+
 TEST_CASE("robot radius inflates obstacles; re-plan after a new obstacle on the path goes around it") {
   OccupancyGrid g(60, 30, 0.1, Cell::Free);  // 6 m x 3 m
   for (int x = 0; x < 60; ++x) g.at(x, 0) = g.at(x, 29) = Cell::Occupied;

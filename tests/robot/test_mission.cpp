@@ -118,6 +118,12 @@ TEST_CASE("mission options: configs/paper.yaml's mission section equals the defa
                     doctest::Contains("new_obstacle_persist_scans"));
   CHECK_THROWS_AS(robot::MissionOptions::from_yaml(ConfigReader(YAML::Load("{mission: {persist: 1}}"), "m.yaml")),
                   InputError);
+  for (const char* bad : {"{mission: {footprint_radius_m: 1.0e9}}", "{mission: {footprint_radius_m: -0.1}}",
+                          "{mission: {footprint_radius_m: .nan}}"}) {
+    CAPTURE(bad);
+    CHECK_THROWS_WITH(robot::MissionOptions::from_yaml(ConfigReader(YAML::Load(bad), "m.yaml")),
+                      doctest::Contains("footprint_radius_m"));
+  }
 }
 
 TEST_CASE("mission: no odometry means no way back, said in words; begin_return only while following") {

@@ -20,14 +20,24 @@ FreeMask inflate(const OccupancyGrid& grid, double radius_cells, bool unknown_is
       const Cell c = grid.at(ix, iy);
       blocked.at<std::uint8_t>(iy, ix) = (c == Cell::Occupied || (unknown_is_obstacle && c == Cell::Unknown)) ? 1 : 0;
     }
-  const int r = int(std::floor(radius_cells + 1e-9));
-  if (r >= 1) {
-    // A disc structuring element: cell centres within radius_cells.
-    cv::Mat disc = cv::Mat::zeros(2 * r + 1, 2 * r + 1, CV_8U);
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx)
-        if (dx * dx + dy * dy <= radius_cells * radius_cells + 1e-9) disc.at<std::uint8_t>(dy + r, dx + r) = 1;
-    cv::dilate(blocked, blocked, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  if (radius_cells >= 1) {  // below one cell no other centre is within reach (and NaN inflates nothing)
+    // The exact Euclidean distance transform (Felzenszwalb and Huttenlocher;
+    // OpenCV's DIST_MASK_PRECISE) from every cell to the nearest blocked one,
+    // not a dilation by a disc: its cost does not grow with the radius. A
+    // disc of 1e5 cells asked OpenCV for 40 GB, and one of a few thousand
+    // cells made the dilation W H r^2 operations. Squared distances between
+    // cell centres are integers, so "within the radius" is d^2 < floor(R^2) + 0.5
+    // (the disc's test, R^2 + 1e-9 as before); the float distance is far
+    // inside that margin for d below ~2000 cells, and a radius beyond the map
+    // blocks every cell that some blocked cell can reach.
+    cv::Mat dist;
+    cv::distanceTransform(blocked == 0, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    const double limit = std::floor(std::min(radius_cells * radius_cells + 1e-9, 1e18)) + 0.5;
+    for (int iy = 0; iy < grid.height; ++iy)
+      for (int ix = 0; ix < grid.width; ++ix) {
+        const double d = dist.at<float>(iy, ix);
+        if (d * d < limit) blocked.at<std::uint8_t>(iy, ix) = 1;
+      }
   }
   for (int iy = 0; iy < grid.height; ++iy)
     for (int ix = 0; ix < grid.width; ++ix)

@@ -18,7 +18,8 @@ struct FreeMask {
 };
 
 // Cells whose centre is within `radius_cells` of an obstacle cell's centre
-// become blocked (a disc; radius 0 keeps the map as it is).
+// become blocked (a disc; radius 0 keeps the map as it is). Any radius, up
+// to one beyond the map, costs the same (a distance transform).
 FreeMask inflate(const OccupancyGrid& grid, double radius_cells, bool unknown_is_obstacle = true);
 
 // Label of each free cell's 4-connected component (-1 for blocked cells).

@@ -53,8 +53,9 @@ MissionOptions MissionOptions::from_yaml(const ConfigReader& root) {
     m.fail("new_obstacle_persist_scans", "must be in [1, new_obstacle_window_scans]");
   if (!(o.new_obstacle_path_margin_m >= 0) || !std::isfinite(o.new_obstacle_path_margin_m))
     m.fail("new_obstacle_path_margin_m", "must be >= 0");
-  if (!(o.footprint_radius_m >= 0) || !std::isfinite(o.footprint_radius_m))
-    m.fail("footprint_radius_m", "must be >= 0");
+  // A half-width, not a map: 1e9 m overflowed the cell count of the footprint's disc.
+  if (!(o.footprint_radius_m >= 0 && o.footprint_radius_m <= 5))
+    m.fail("footprint_radius_m", "must be in [0, 5] m (the robot's half-width)");
   return o;
 }
 
