@@ -1013,8 +1013,9 @@ NearField resolve_near_field_first(MultigridCache& mg, const FreeMask& mask, con
                                    const PlanningOptions& opts, LogPotential& pot, SolveStats& st) {
   if (opts.multigrid_method != MultigridMethod::Linear || !(opts.resolve_near_field_residual > 0)) return NearField::NotTried;
   // The work list lives in the initial guess's order (dead after build(),
-  // one entry per cell of the goal's component at the cold solve).
-  if (mg.order.size() < st.unknowns + 1) return NearField::NotTried;
+  // one entry per cell of the goal's component at the cold solve, at least
+  // one per cell the list can hold: the unknowns).
+  if (mg.order.size() < st.unknowns) return NearField::NotTried;
   const double t0 = thread_cpu_ms();
   // At most about two evaluates' worth of cell updates (a wall of new
   // cells is not a local change: Newton handles it).
@@ -1208,14 +1209,14 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
   const NearField nf = resolve_near_field_first(*mg, mask, newly_blocked, opts, pot, st);
   if (nf == NearField::NotTried) converge(*mg, opts, pot, st);
   if (nf == NearField::Failed) {
-    // The kept hierarchy's aggregates were made for the old map: where the
-    // new cells cut one in two, or nearly seal a room, its coarse levels
-    // couple what the map no longer does, and the linear solves stall.
-    // Measured on rooms/16room_000 (bench-planners, problem 2): the linear
-    // form failed its 100 iterations, and Newton (the path before the near
-    // field, too) stalled after 300-iteration steps and fell back to the
-    // direct solve, 4.7 s; a full multigrid solve builds the hierarchy for
-    // the new map.
+    // Why a full solve and not Newton from here: measured on
+    // rooms/16room_000 (bench-planners, problem 2), the linear form failed
+    // its 100 iterations, and Newton from the previous U (the path before
+    // the near field, too) stalled after 300-iteration steps and fell back
+    // to the direct solve, 4.7 s; the full solve from its initial guess
+    // converges (0.55 s with the failed 30 iterations). Not the kept
+    // hierarchy: rebuilt for the new map (20 ms), the linear form failed the
+    // same way, and on the five bench-potential maps it saved no iteration.
     const long wasted = st.linear_iterations;
     mg.reset();  // pot's cache is then used by none but pot: the full solve reuses its buffers
     solve_multigrid_into(mask, pot.goal, opts, pot, &st);

@@ -24,8 +24,8 @@ struct RelaxStats {
 // `flags` has a byte per cell: 0 = not connected to the goal (never
 // touched), 1 = connected; a queued cell is 2 while queued. `ring` is the
 // work list's storage, `ring_cells` entries: at least the number of cells
-// flagged 1 (each is queued at most once at a time). Allocates nothing. The
-// goal cell stays at its value.
+// flagged 1 other than the goal (each is queued at most once at a time; the
+// goal never). Allocates nothing. The goal cell stays at its value.
 RelaxStats relax_above(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked, double tol,
                        double max_updates, std::uint8_t* flags, int* ring, std::size_t ring_cells, LogPotential& pot);
 
