@@ -1217,6 +1217,10 @@ SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vect
     // converges (0.55 s with the failed 30 iterations). Not the kept
     // hierarchy: rebuilt for the new map (20 ms), the linear form failed the
     // same way, and on the five bench-potential maps it saved no iteration.
+    // How often: 1 of 25 re-plans in bench-planners --maps-per-set 1, 2 of
+    // 51 in return_obstacle's missions (seeds 1-6; there the second round's
+    // BiCGStab stalled near |r| 1e-4 and then diverged, 17 ms instead of 4:
+    // keeping a failed round's best iterate is left to try).
     const long wasted = st.linear_iterations;
     mg.reset();  // pot's cache is then used by none but pot: the full solve reuses its buffers
     solve_multigrid_into(mask, pot.goal, opts, pot, &st);
