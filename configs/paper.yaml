@@ -299,7 +299,7 @@ planning:
   residual_tol: 1.0e-6        # relative Laplace residual at which both solvers stop (our choice)
   max_sweeps: 200000
   sor_omega: 1.0              # 1 = red-black Gauss-Seidel (the reference); see planning_options.hpp
-  threads: 0
+  threads: 0                  # OpenMP threads of the SOR reference and of multigrid's F/J evaluation; 0 = all cores. On a busy machine use 1 (bench-potential, rooms/8room_000, buffers reused: idle, 2 threads 197-202 ms against 1 thread 222-227; with the other core loaded, load 3.4, 2 threads 350-360 against 230-244, the barrier waiting for the descheduled thread)
   step_cells: 0.5             # gradient-descent step, cells (our choice)
   resolve_budget_per_cell: 10.0  # work-list re-solve (direct / red_black_sor) gives up (full solve) after this many updates per free cell
   newton_max_steps: 60        # multigrid: Newton steps before giving up (a RuntimeError; typically 3-12 are needed)
