@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <string>
 
 #include "core/error.hpp"
+#include "planning/log_potential_near_field.hpp"
 
 namespace tagalong::planning {
 
@@ -111,68 +111,37 @@ SolveStats resolve_warm(const FreeMask& mask, const std::vector<Eigen::Vector2i>
   if (!mask.is_free(pot.goal.x(), pot.goal.y()))
     throw InputError("", "goal", "a new obstacle covers the goal cell");
   const int w = mask.width;
-  std::vector<std::uint8_t> queued(pot.u.size(), 0);
-  std::deque<int> work;
-  auto push_neighbours = [&](int ix, int iy) {
-    const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-    for (auto& d : nb) {
-      const int jx = ix + d[0], jy = iy + d[1];
-      if (!mask.is_free(jx, jy) || (jx == pot.goal.x() && jy == pot.goal.y())) continue;
-      const int j = jy * w + jx;
-      if (!queued[j]) {
-        queued[j] = 1;
-        work.push_back(j);
-      }
-    }
-  };
   for (const auto& c : newly_blocked) {
     if (!mask.in_bounds(c.x(), c.y())) continue;
     pot.u[std::size_t(c.y()) * w + c.x()] = kInf;
   }
-  for (const auto& c : newly_blocked)
-    if (mask.in_bounds(c.x(), c.y())) push_neighbours(c.x(), c.y());
   // A cut-off region keeps positive values under Gauss-Seidel for ever
   // (psi there only decays towards 0), so cells the change disconnected from
   // the goal are set to +inf first.
   const std::vector<int> comp = components(mask);
   const int goal_comp = comp[std::size_t(pot.goal.y()) * w + pot.goal.x()];
-  for (std::size_t i = 0; i < pot.u.size(); ++i)
+  std::vector<std::uint8_t> connected(pot.u.size(), 0);  // relax_above's flags
+  std::size_t reachable = 0;
+  for (std::size_t i = 0; i < pot.u.size(); ++i) {
     if (comp[i] != goal_comp) pot.u[i] = kInf;
-
-  const std::size_t free_cells = std::max<std::size_t>(1, mask.count_free());
-  const double budget = opts.resolve_budget_per_cell * double(free_cells);
-  long updates = 0;
-  double last_residual = 0;  // residual of visited cells left as they were
-  while (!work.empty()) {
-    const int i = work.front();
-    work.pop_front();
-    queued[i] = 0;
-    if (comp[i] != goal_comp) continue;
-    const int ix = i % w, iy = i / w;
-    const double g = gauss_seidel_value(mask, pot, ix, iy);
-    const double u = pot.u[i];
-    if (!(std::abs(g - u) > opts.residual_tol) && !(u == kInf && g < kInf)) {
-      if (u < kInf) last_residual = std::max(last_residual, std::abs(g - u));
-      continue;
-    }
-    pot.u[i] = g;
-    ++updates;
-    push_neighbours(ix, iy);
-    if (double(updates) > budget) {
-      SolveStats full;
-      pot = solve_direct(mask, pot.goal, &full);
-      st.fell_back = true;
-      break;
-    }
+    else connected[i] = 1, ++reachable;
   }
-  st.iterations = updates;
-  st.unknowns = 0;
-  for (std::size_t i = 0; i < comp.size(); ++i) st.unknowns += (comp[i] == goal_comp);
-  if (st.unknowns) --st.unknowns;
+  // The multigrid re-solve's near-field relaxation, here to the stated tolerance.
+  std::vector<int> ring(std::max<std::size_t>(1, reachable));
+  const double budget = opts.resolve_budget_per_cell * double(std::max<std::size_t>(1, mask.count_free()));
+  const RelaxStats rs =
+      relax_above(mask, newly_blocked, opts.residual_tol, budget, connected.data(), ring.data(), ring.size(), pot);
+  if (rs.exhausted) {
+    SolveStats full;
+    pot = solve_direct(mask, pot.goal, &full);
+    st.fell_back = true;
+  }
+  st.iterations = rs.updates;
+  st.unknowns = reachable ? reachable - 1 : 0;
   // Cells the work list never reached kept their neighbours and so their
   // residual from the previous solve; a full max_residual() pass would cost
   // as much as the re-solve itself.
-  st.residual = st.fell_back ? max_residual(mask, pot) : last_residual;
+  st.residual = st.fell_back ? max_residual(mask, pot) : rs.residual;
   st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return st;
 }

@@ -999,14 +999,16 @@ void converge(MultigridCache& mg, const PlanningOptions& opts, LogPotential& pot
   }
   newton(mg, opts, pot, st);
 }
+
 // The re-solve's fast path (see log_potential_near_field.cpp): the cells
 // around the new obstacle relaxed until no residual exceeds
 // opts.resolve_near_field_residual, then the linear form over the map, no
 // Newton step. Measured (bench-potential, the five default maps): 1-4 Newton
 // steps (each an evaluate, a Galerkin product and a BiCGStab iteration)
-// saved, for between 3 fewer and 3 more iterations in the linear form. NotTried when it does not apply (pot.u then as relaxed so far:
-// the relaxation only lowered residuals above its tolerance, as good a start
-// for converge() as the previous U); Failed when the linear form did not
+// saved, for between 3 fewer and 3 more iterations in the linear form.
+// NotTried when it does not apply (pot.u then as relaxed so far: the
+// relaxation only lowered residuals above its tolerance, as good a start for
+// converge() as the previous U); Failed when the linear form did not
 // converge in opts.resolve_linear_max_iterations.
 enum class NearField { NotTried, Done, Failed };
 NearField resolve_near_field_first(MultigridCache& mg, const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,

@@ -1,7 +1,9 @@
 #pragma once
 // The near field of a re-solve: after new obstacles, log-space Gauss-Seidel
-// from the previous potential wherever a cell's residual exceeds a loose
-// tolerance (see log_potential_near_field.cpp for why).
+// from the previous potential wherever a cell's residual exceeds a
+// tolerance. The multigrid re-solve runs it to a loose one first (see
+// log_potential_near_field.cpp for why); the work-list re-solve of the other
+// solvers (resolve_warm) is this relaxation run to the stated tolerance.
 #include <cstdint>
 #include <vector>
 
