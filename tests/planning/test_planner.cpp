@@ -111,6 +111,12 @@ TEST_CASE("inflation blocks exactly the cells within the radius of a blocked cen
   // A radius beyond the map blocks it all (and takes no time: the disc of 2e10 cells is never built).
   CHECK(inflate(g, 1e9).count_free() == 0);
   CHECK(inflate(g, std::nan("")).count_free() == inflate(g, 0.0).count_free());
+  // No blocked cell at all: nothing to inflate from, whatever the radius.
+  const OccupancyGrid open(37, 23, 0.05, Cell::Free);
+  CHECK(inflate(open, 1e9).count_free() == 37 * 23);
+  // Just below one cell (within the disc test's 1e-9): the four neighbours, as a radius of 1.
+  CHECK(inflate(g, 1.0 - 1e-10).free == inflate(g, 1.0).free);
+  CHECK(inflate(g, -2.0).free == inflate(g, 0.0).free);  // a negative radius inflates nothing
 }
 
 TEST_CASE("robot radius inflates obstacles; re-plan after a new obstacle on the path goes around it") {

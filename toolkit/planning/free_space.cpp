@@ -20,7 +20,10 @@ FreeMask inflate(const OccupancyGrid& grid, double radius_cells, bool unknown_is
       const Cell c = grid.at(ix, iy);
       blocked.at<std::uint8_t>(iy, ix) = (c == Cell::Occupied || (unknown_is_obstacle && c == Cell::Unknown)) ? 1 : 0;
     }
-  if (radius_cells >= 1) {  // below one cell no other centre is within reach (and NaN inflates nothing)
+  // Below one cell (by the disc's test) no other centre is within reach, NaN
+  // inflates nothing, and with no blocked cell there is nothing to inflate
+  // from (the transform then reports finite distances for every cell).
+  if (radius_cells > 0 && radius_cells * radius_cells + 1e-9 >= 1 && cv::countNonZero(blocked) > 0) {
     // The exact Euclidean distance transform (Felzenszwalb and Huttenlocher;
     // OpenCV's DIST_MASK_PRECISE) from every cell to the nearest blocked one,
     // not a dilation by a disc: its cost does not grow with the radius. A
@@ -29,7 +32,7 @@ FreeMask inflate(const OccupancyGrid& grid, double radius_cells, bool unknown_is
     // cell centres are integers, so "within the radius" is d^2 < floor(R^2) + 0.5
     // (the disc's test, R^2 + 1e-9 as before); the float distance is far
     // inside that margin for d below ~2000 cells, and a radius beyond the map
-    // blocks every cell that some blocked cell can reach.
+    // blocks every cell.
     cv::Mat dist;
     cv::distanceTransform(blocked == 0, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
     const double limit = std::floor(std::min(radius_cells * radius_cells + 1e-9, 1e18)) + 0.5;
