@@ -1,4 +1,9 @@
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
+#include <thread>
 
 #include <doctest/doctest.h>
 
@@ -55,4 +60,30 @@ TEST_CASE("h5::File refuses missing, non-HDF5 and truncated files") {
     refused = true;
   }
   CHECK(refused);
+
+  // From another thread too, and silently: HDF5's error stack is per thread,
+  // and ablate's workers printed it (HDF5-DIAG ... H5Fopen(): unable to open
+  // file, eleven lines a bad log) beside our own one-line error.
+  const std::string err_file = tmp.file("stderr.txt");
+  std::fflush(stderr);
+  const int saved = dup(2);
+  const int fd = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  REQUIRE(fd >= 0);
+  dup2(fd, 2);
+  bool refused_in_thread = false;
+  std::thread worker([&] {
+    try {
+      auto f = h5::File::open(good);
+      f.read<double>("/d");
+    } catch (const InputError&) {
+      refused_in_thread = true;
+    }
+  });
+  worker.join();
+  std::fflush(stderr);
+  dup2(saved, 2);
+  ::close(fd);
+  ::close(saved);
+  CHECK(refused_in_thread);
+  CHECK(test::read_text(err_file).empty());
 }

@@ -11,11 +11,15 @@
 namespace tagalong::h5 {
 namespace {
 
-// HDF5 prints its error stack to stderr by default; we report our own.
-struct QuietErrors {
-  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-};
-const QuietErrors quiet_errors;
+// HDF5 prints its error stack to stderr by default; we report our own. The
+// setting is per thread in a thread-safe HDF5 (Debian's): a static one
+// silenced the main thread only, and ablate's workers printed eleven lines
+// of stack for every bad log. So every thread that opens or creates a file
+// turns it off for itself, once.
+void quiet_this_thread() {
+  thread_local const bool quiet = H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0;
+  (void)quiet;
+}
 
 hid_t native(Type t) {
   switch (t) {
@@ -89,6 +93,7 @@ void File::fail(const std::string& field, const std::string& what) const {
 }
 
 File File::open(const std::string& path) {
+  quiet_this_thread();
   if (!std::filesystem::exists(path)) throw InputError(path, "", "file not found");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path, "", "not an HDF5 file (or its header is damaged)");
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -97,6 +102,7 @@ File File::open(const std::string& path) {
 }
 
 File File::create(const std::string& path) {
+  quiet_this_thread();
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (id < 0) throw RuntimeError(path + ": cannot create HDF5 file");
   return File(id, path, true);
