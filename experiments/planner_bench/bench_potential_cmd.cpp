@@ -81,18 +81,23 @@ double path_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Ei
   return std::max(one_way(a, b), one_way(b, a));
 }
 
-// The multigrid solve's phases (SolveStats), as JSON fields prefixed `key`_
-// and as one Markdown cell: guess / hierarchy / Newton (steps) / linear (its) / rest.
+// The multigrid solve's phases (SolveStats), as a JSON object and as one
+// Markdown cell: guess / hierarchy / near field / Newton (steps) / linear (its) / rest.
 nlohmann::json phases_json(const planning::SolveStats& s) {
-  return {{"guess_ms", s.guess_ms},   {"setup_ms", s.setup_ms},   {"newton_ms", s.newton_ms},
-          {"linear_ms", s.linear_ms}, {"newton_steps", s.iterations}, {"linear_rounds", s.linear_rounds},
+  return {{"guess_ms", s.guess_ms},
+          {"setup_ms", s.setup_ms},
+          {"near_field_ms", s.near_field_ms},
+          {"newton_ms", s.newton_ms},
+          {"linear_ms", s.linear_ms},
+          {"newton_steps", s.iterations},
+          {"linear_rounds", s.linear_rounds},
           {"bicgstab_iterations", s.linear_iterations}};
 }
 std::string phases_cell(const planning::SolveStats& s) {
-  const double rest = s.time_ms - s.guess_ms - s.setup_ms - s.newton_ms - s.linear_ms;
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%.1f / %.1f / %.1f (%ld) / %.1f (%ld) / %.1f", s.guess_ms, s.setup_ms, s.newton_ms,
-                s.iterations, s.linear_ms, s.linear_iterations, rest);
+  const double rest = s.time_ms - s.guess_ms - s.setup_ms - s.near_field_ms - s.newton_ms - s.linear_ms;
+  char buf[192];
+  std::snprintf(buf, sizeof buf, "%.1f / %.1f / %.1f / %.1f (%ld) / %.1f (%ld) / %.1f", s.guess_ms, s.setup_ms,
+                s.near_field_ms, s.newton_ms, s.iterations, s.linear_ms, s.linear_iterations, rest);
   return buf;
 }
 
@@ -262,8 +267,9 @@ int run(const Options& o) {
   }
   if (o.json) std::cout << nlohmann::json{{"tolerance", o.tol}, {"threads", o.threads}, {"rows", rows}}.dump(2) << "\n";
   else
-    std::cout << "\nWhere the multigrid time went, wall ms: guess / hierarchy set-up / Newton steps (steps) / linear "
-                 "form (BiCGStab its, Newton's included) / the rest (a re-solve's reachability search, its near-field relaxation and the evaluate after it; copies)\n\n"
+    std::cout << "\nWhere the multigrid time went, wall ms: guess / hierarchy set-up / a re-solve's near field (its "
+                 "relaxation and the evaluate after it) / Newton steps (steps) / linear form (BiCGStab its, Newton's "
+                 "included) / the rest (a re-solve's reachability search; copies)\n\n"
                  "| map | cold | buffers reused | re-solve |\n|---|---|---|---|\n"
               << phase_table;
   return 0;

@@ -73,6 +73,9 @@ TEST_CASE("bench-potential: multigrid, direct and the converged reference agree;
   CHECK(re["guess_ms"].get<double>() == 0);  // a re-solve keeps the guess and the hierarchy
   CHECK(re["setup_ms"].get<double>() == 0);
   CHECK(re["newton_ms"].get<double>() + re["linear_ms"].get<double>() <= r["resolve_ms"].get<double>());
+  CHECK(re["near_field_ms"].get<double>() + re["newton_ms"].get<double>() + re["linear_ms"].get<double>() <=
+        r["resolve_ms"].get<double>());
+  CHECK(cold["near_field_ms"].get<double>() == 0);  // only a re-solve has a near field
 }
 
 TEST_CASE("bench-potential: a missing folder or map is named, exit 2") {

@@ -61,10 +61,11 @@ struct SolveStats {
   std::size_t unknowns = 0;  // free cells connected to the goal, goal excluded
   double time_ms = 0;
   // Multigrid only: where time_ms went (wall ms). The initial guess and the
-  // hierarchy's set-up (0 in a re-solve, which keeps both), the Newton steps
-  // and the linear form's rounds (each with its evaluations and Galerkin
-  // products). What a benchmark needs to say which part a faster solve must cut.
-  double guess_ms = 0, setup_ms = 0, newton_ms = 0, linear_ms = 0;
+  // hierarchy's set-up (0 in a re-solve, which keeps both), a re-solve's
+  // near-field relaxation and the evaluate after it, the Newton steps and the
+  // linear form's rounds (each with its evaluations and Galerkin products).
+  // What a benchmark needs to say which part a faster solve must cut.
+  double guess_ms = 0, setup_ms = 0, near_field_ms = 0, newton_ms = 0, linear_ms = 0;
   bool fell_back = false;    // warm re-solve gave up and did a full solve, or the multigrid solve failed (below)
   std::string fallback_reason;  // why the multigrid solver's answer was not used ("" when it was)
 };
@@ -109,9 +110,10 @@ void solve_potential_into(const FreeMask& mask, Eigen::Vector2i goal, const Plan
 // Falls back to a full solve when the change is not local (budget exceeded).
 // With the multigrid solver, on the kept hierarchy: log-space Gauss-Seidel
 // around the new cells until no residual exceeds
-// opts.resolve_near_field_residual, then the linear form over the map (Newton
-// steps first, then the linear form, if that fails), with no heap allocation
-// when the hierarchy is kept (tested).
+// opts.resolve_near_field_residual, then the linear form over the map; a full
+// solve if the linear form fails, and Newton steps then the linear form (as a
+// cold solve) when the near field does not apply (switched off, or more cells
+// to relax than its budget). No heap allocation when the hierarchy is kept (tested).
 SolveStats resolve_multigrid(const FreeMask& mask, const std::vector<Eigen::Vector2i>& newly_blocked,
                              const PlanningOptions& opts, LogPotential& pot);
 // The work-list re-solve (the multigrid one when opts.solver is Multigrid).

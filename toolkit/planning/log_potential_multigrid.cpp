@@ -1018,16 +1018,20 @@ NearField resolve_near_field_first(MultigridCache& mg, const FreeMask& mask, con
   // one entry per cell of the goal's component at the cold solve, at least
   // one per cell the list can hold: the unknowns).
   if (mg.order.size() < st.unknowns) return NearField::NotTried;
-  const double t0 = thread_cpu_ms();
-  // At most about two evaluates' worth of cell updates (a wall of new
-  // cells is not a local change: Newton handles it).
-  const RelaxStats rs = relax_above(mask, newly_blocked, opts.resolve_near_field_residual, 2.0 * double(st.unknowns),
-                                    mg.reach.data(), mg.order.data(), mg.order.size(), pot);
-  if (trace_enabled())
-    std::fprintf(stderr, "multigrid: re-solve near field %ld updates%s (CPU ms %.1f)\n", rs.updates,
-                 rs.exhausted ? ", budget exhausted" : "", thread_cpu_ms() - t0);
-  if (rs.exhausted) return NearField::NotTried;
-  double res = mg.evaluate(pot.u);
+  double res = 0;
+  {
+    const PhaseTimer timer(st.near_field_ms);
+    const double t0 = thread_cpu_ms();
+    // At most about two evaluates' worth of cell updates (a wall of new
+    // cells is not a local change: Newton handles it).
+    const RelaxStats rs = relax_above(mask, newly_blocked, opts.resolve_near_field_residual, 2.0 * double(st.unknowns),
+                                      mg.reach.data(), mg.order.data(), mg.order.size(), pot);
+    if (trace_enabled())
+      std::fprintf(stderr, "multigrid: re-solve near field %ld updates%s (CPU ms %.1f)\n", rs.updates,
+                   rs.exhausted ? ", budget exhausted" : "", thread_cpu_ms() - t0);
+    if (rs.exhausted) return NearField::NotTried;
+    res = mg.evaluate(pot.u);
+  }
   if (trace_enabled()) std::fprintf(stderr, "multigrid: residual after the near field %.3g\n", res);
   PlanningOptions capped = opts;
   capped.linear_max_iterations = opts.resolve_linear_max_iterations;
